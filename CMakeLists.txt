@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.22)
+project(lfe VERSION 0.1.0 LANGUAGES CXX)
+
+# The on-board component (fsw/, hal/) is always built. Host tools and tests need
+# host libraries (CLI11, nlohmann-json, CppUTest); cross builds switch them off.
+option(LFE_BUILD_HOST "Build host tools (sim/), benchmarks and tests" ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# Flight-code rules as compile options (the platform part; toolchain files name compilers only).
+include(cmake/FlightOptions.cmake)
+
+add_subdirectory(fsw)
+add_subdirectory(hal)
+
+if(LFE_BUILD_HOST)
+  enable_testing()
+  add_subdirectory(sim)
+  add_subdirectory(tests)
+endif()

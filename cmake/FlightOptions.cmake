@@ -1,0 +1,21 @@
+# Build settings of the on-board code (fsw/ and on-board hal/): the platform part.
+# Toolchain files (toolchain/) name compilers and sysroots only; the rules live here.
+#
+# lfe_flight_options  PRIVATE to lfe_fsw / lfe_hal: the flight rules.
+#   -fno-exceptions -fno-rtti   errors are values; no RTTI
+#   -ffp-contract=off           no fused multiply-add: bit-identical results on x86-64, ARM, PowerPC
+#   -fno-math-errno             sqrt compiles to the IEEE instruction (correctly rounded), no errno call
+# lfe_eigen_config    PUBLIC: every translation unit that sees fsw headers must see Eigen
+#                     configured the same way (type layout), host tools and tests included.
+#   EIGEN_DONT_VECTORIZE        Eigen's SIMD paths reorder sums: no bit-exactness across targets
+#   EIGEN_NO_MALLOC             any Eigen heap use asserts (fixed-size types never need it)
+#   EIGEN_MPL2_ONLY             only MPL2-licensed Eigen code
+add_library(lfe_eigen_config INTERFACE)
+target_compile_definitions(lfe_eigen_config INTERFACE
+  EIGEN_DONT_VECTORIZE EIGEN_NO_MALLOC EIGEN_MPL2_ONLY)
+target_link_libraries(lfe_eigen_config INTERFACE Eigen3::Eigen)
+
+add_library(lfe_flight_options INTERFACE)
+target_compile_options(lfe_flight_options INTERFACE
+  -fno-exceptions -fno-rtti -ffp-contract=off -fno-math-errno
+  -Wall -Wextra -Werror -Wshadow -Wconversion -Wsign-conversion -Wdouble-promotion)

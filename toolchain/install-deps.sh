@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs the Debian packages the host build, the tests and the demo need.
+# Idempotent and fast when everything is present: dpkg is asked first, apt only when something is missing.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config
+  libeigen3-dev          # fixed-size Eigen for fsw/ (no heap: EIGEN_NO_MALLOC)
+  libcpputest-dev        # unit tests (through pkg-config: Debian's CMake package file is broken)
+  libcli11-dev           # host tools' command lines
+  nlohmann-json3-dev     # host tools' JSON (scenario/config/report files)
+  libbenchmark-dev       # Google Benchmark (lfe-bench companions)
+  valgrind               # callgrind instruction counts, heap checks
+  binutils               # nm for the symbol audit
+  python3                # small helper scripts (no third-party modules needed)
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ "${#missing[@]}" -eq 0 ]; then
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "install-deps: done" >&2
