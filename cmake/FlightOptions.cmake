@@ -19,3 +19,17 @@ add_library(lfe_flight_options INTERFACE)
 target_compile_options(lfe_flight_options INTERFACE
   -fno-exceptions -fno-rtti -ffp-contract=off -fno-math-errno
   -Wall -Wextra -Werror -Wshadow -Wconversion -Wsign-conversion -Wdouble-promotion)
+
+# lfe_static_library(name sources...): a static library, or an interface library while a part of
+# the tree has no sources yet (so every configure succeeds). Sets LFE_SCOPE in the caller.
+macro(lfe_static_library name)
+  if("${ARGN}" STREQUAL "")
+    add_library(${name} INTERFACE)
+    set(LFE_SCOPE INTERFACE)
+    set(LFE_PRIVATE INTERFACE)
+  else()
+    add_library(${name} STATIC ${ARGN})
+    set(LFE_SCOPE PUBLIC)
+    set(LFE_PRIVATE PRIVATE)
+  endif()
+endmacro()
