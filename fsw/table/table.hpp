@@ -73,7 +73,29 @@ enum class TableStatus : uint8_t {
 
 constexpr double kMaxAxisSumArcsec = 3600.0;  // bounds every correction angle to 1 degree
 
-// Bytes of an image with M harmonics and n_sets present sets.
+// Image layout constants (docs/icd/coefficient-table.md).
+constexpr uint32_t kTableMagic = 0x4C464554u;  // "LFET" as the 4 big-endian bytes 4C 46 45 54
+constexpr uint16_t kTableFormatVersion = 1;
+constexpr size_t kTableHeaderSize = 64;        // fixed header, reserved bytes included
+constexpr size_t kTableCrcSize = 4;            // CRC-32 trailer (table/crc32.hpp)
+constexpr double kMaxOmega0RadS = 0.01;        // Time phase: omega0 in (0, kMaxOmega0RadS]
+
+// Bit of a set in CoefficientTable::set_mask.
+constexpr uint8_t setBit(SetId s) { return static_cast<uint8_t>(1u << static_cast<unsigned>(s)); }
+// The mode set of a pair (the reference pair's set is the identity and never present).
+constexpr SetId setOf(Pair p) { return static_cast<SetId>(static_cast<uint8_t>(p)); }
+// Number of present sets in a mask (popcount).
+constexpr int setCount(uint8_t mask) {
+  int n = 0;
+  for (int i = 0; i < kSetCount; ++i) {
+    n += static_cast<int>((static_cast<unsigned>(mask) >> static_cast<unsigned>(i)) & 1u);
+  }
+  return n;
+}
+
+// Bytes of an image with M harmonics and n_sets present sets:
+// kTableHeaderSize + n_sets * 3 * (1 + 2 M) * 8 + kTableCrcSize; 0 if M is outside
+// 0..kMaxHarmonics or n_sets outside 0..kSetCount.
 size_t tableImageSize(int harmonics, int n_sets);
 constexpr size_t kMaxTableImageSize = 64 + 8 * 3 * (1 + 2 * 8) * 8 + 4;  // upper bound for buffers
 
@@ -84,6 +106,7 @@ TableStatus decodeTable(const uint8_t* image, size_t length, CoefficientTable& o
 // table's own fields are out of range (harmonics > max). The CRC is computed here.
 size_t encodeTable(const CoefficientTable& table, uint8_t* buf, size_t cap);
 
+// Stable snake_case name of a status ("ok", "bad_crc", ...); "unknown" for values >= kCount.
 const char* tableStatusName(TableStatus s);
 
 }  // namespace lfe

@@ -1,0 +1,17 @@
+// CRC-32/ISO-HDLC (the zlib / Ethernet crc32), used as the coefficient-table image trailer
+// (docs/icd/coefficient-table.md, section CRC-32; requirement TBL-004).
+//   width 32, poly 0x04C11DB7 (reflected 0xEDB88320), init 0xFFFFFFFF, refin = refout = true,
+//   xorout 0xFFFFFFFF, check value crc32("123456789") = 0xCBF43926.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace lfe {
+
+constexpr uint32_t kCrc32CheckValue = 0xCBF43926u;  // crc32 of the 9 ASCII bytes "123456789"
+
+// CRC over len bytes at data (nullptr allowed when len is 0). Table-driven, 16-entry nibble table.
+uint32_t crc32(const uint8_t* data, size_t len);
+
+}  // namespace lfe
