@@ -7,3 +7,11 @@ target_link_libraries(lfe_sim_core ${LFE_SCOPE} lfe_hal_host lfe_hal lfe_fsw)
 if(LFE_SCOPE STREQUAL "PUBLIC")
   target_compile_options(lfe_sim_core PRIVATE -Wall -Wextra -Werror)
 endif()
+
+add_executable(lfe-sim lfe_sim/main.cpp)
+target_link_libraries(lfe-sim PRIVATE lfe_sim_core)
+target_compile_options(lfe-sim PRIVATE -Wall -Wextra -Werror)
+
+add_executable(lfe-bench bench/lfe_bench.cpp)
+target_link_libraries(lfe-bench PRIVATE lfe_sim_core)
+target_compile_options(lfe-bench PRIVATE -Wall -Wextra -Werror)

@@ -20,7 +20,7 @@ function(lfe_add_runner area unit)
     LFE_SOURCE_DIR="${LFE_SOURCE_DIR}"
     LFE_TEST_DATA_DIR="${LFE_TEST_DATA_DIR}"
     LFE_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-  add_test(NAME ${area}.${unit} COMMAND ${target} -c)
+  add_test(NAME ${area}.${unit} COMMAND ${target})
 endfunction()
 
 foreach(area fsw hal sim)

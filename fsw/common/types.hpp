@@ -102,6 +102,7 @@ constexpr uint16_t kPhaseUnavailable = 1u << 9;    // no usable phase (GPS absen
 constexpr uint16_t kPhasePropagated = 1u << 10;    // phase propagated from a GPS fix older than 1.5 s
 constexpr uint16_t kExternalOutOfCoverage = 1u << 11;  // phase outside the external set's coverage
 constexpr uint16_t kIbaAlarm = 1u << 12;           // an inter-boresight deviation above the alarm limit
+constexpr uint16_t kDefinedMask = 0x1FFFu;         // bits 13-15 are reserved (0)
 }  // namespace out_flags
 
 constexpr Source sourceOf(Head h) { return static_cast<Source>(static_cast<uint8_t>(h)); }

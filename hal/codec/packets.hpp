@@ -79,9 +79,8 @@ constexpr double kGpsRadiusMax_m = 8.4e6;       // [m] |r| upper limit
 constexpr double kGpsSpeedMax_m_s = 1.0e4;      // [m/s] |v| upper limit
 constexpr uint8_t kModeMask = 0x07u;            // lfe::Mode uses bits 0-2; bits 3-7 reserved
 constexpr uint8_t kIbaValidMaskDefined = 0x07u; // bit p = Pair p measured; bits 3-7 reserved
-// out_flags bits 0-12 are defined (common/types.hpp); 13-15 are reserved. Keep in step with
-// types.hpp when a flag is appended.
-constexpr uint16_t kOutFlagsDefinedMask = 0x1FFFu;
+// out_flags bits defined in common/types.hpp; the others are reserved.
+constexpr uint16_t kOutFlagsDefinedMask = out_flags::kDefinedMask;
 
 // ---- TM structs ----
 // Corrected attitude, one per on-board cycle (APID 0x120).

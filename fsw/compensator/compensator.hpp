@@ -1,0 +1,116 @@
+// The on-board LFE compensator: one cycle of BRIEF.md "One on-board cycle".
+// Requirement IDs: docs/design/compensator.md (CMP-xxx).
+//
+// Use: configure() once; installTable() at start (the uplink lifecycle is a later unit);
+// then per cycle: ingestStar()/ingestGps() for every decoded input that arrived, countRejected()
+// for every packet a decoder refused, and step(t_epoch) once. No heap, no exceptions; every
+// input is counted exactly once (accepted, or rejected with one reason).
+#pragma once
+
+#include <cstdint>
+
+#include "attitude/attitude.hpp"
+#include "common/eigen.hpp"
+#include "common/types.hpp"
+#include "model/fourier.hpp"
+#include "table/table.hpp"
+
+namespace lfe {
+
+struct CompensatorConfig {
+  WireQuat q_body_from_sensor[kHeadCount];  // nominal head installations (A, B, C)
+  double max_interpolation_gap_s;  // [s] bracketing samples farther apart: head not interpolated
+  double max_extrapolation_s;      // [s] epoch beyond the newest sample by more: head unavailable
+  double max_sample_age_s;         // [s] samples older than (last epoch - this) are Stale
+  double max_future_s;             // [s] samples newer than (last epoch + this) are OutOfRange
+  double gps_max_age_s;            // [s] phase from GPS older than this: phase unavailable
+  double gps_fresh_s;              // [s] phase from GPS older than this is flagged propagated
+  double iba_alarm_rad;            // [rad] |inter-boresight angle - nominal| alarm limit
+};
+
+// Defaults for a 10 Hz head / 1 Hz GPS configuration (documented in docs/design/compensator.md).
+CompensatorConfig defaultCompensatorConfig();
+
+enum class ConfigStatus : uint8_t { Ok = 0, BadQuaternion = 1, DegeneratePair = 2, BadLimit = 3 };
+
+struct CycleOutput {
+  double t_s;                         // [s GPS] cycle epoch
+  WireQuat q_j2000_from_cam;          // camera attitude (identity when mode None)
+  Mode mode;                          // heads used
+  uint16_t flags;                     // out_flags
+  uint16_t table_id;                  // 0: none applied
+  double phase_rad;                   // [rad] u used for the model (0 when unavailable)
+  uint8_t extrapolated_mask;          // bit h: head h extrapolated
+  uint8_t iba_valid_mask;             // bit p: pair p measured this cycle
+  double iba_deviation_rad[kPairCount];        // [rad] inter-boresight angle minus nominal
+  double internal_correction_rad[kAxisCount];  // [rad] applied yaw, roll, pitch (mode -> ref)
+  double external_correction_rad[kAxisCount];  // [rad] applied yaw, roll, pitch (ref -> cam)
+};
+
+struct CompensatorCounters {
+  uint32_t accepted[kSourceCount];
+  uint32_t rejected[kSourceCount][kRejectCount];
+  uint32_t cycles;
+  uint32_t cycles_by_mode[8];
+};
+
+class Compensator {
+ public:
+  Compensator();
+
+  ConfigStatus configure(const CompensatorConfig& config);
+
+  // Decode, validate and install a coefficient table image. The previous table stays on failure.
+  TableStatus installTable(const uint8_t* image, size_t length);
+  void removeTable();
+  bool hasTable() const { return has_table_; }
+  const CoefficientTable& table() const { return table_; }
+
+  // Inputs. Both return the reason (None = accepted) and count it.
+  Reject ingestStar(const StarSample& sample);
+  Reject ingestGps(const GpsFix& fix);
+  // A packet the decoder refused.
+  void countRejected(Source source, Reject reason);
+
+  // One cycle at epoch t_s (strictly increasing from cycle to cycle).
+  void step(double t_s, CycleOutput& out);
+
+  const CompensatorCounters& counters() const { return counters_; }
+  const CompensatorConfig& config() const { return config_; }
+
+ private:
+  static constexpr int kHistory = 4;  // samples kept per head (enough to bracket with 0.3 s lag)
+
+  struct HeadSample {
+    double t_s;
+    Quat q_j2000_from_sensor;  // normalised
+  };
+  struct HeadHistory {
+    HeadSample s[kHistory];  // oldest first
+    int n;
+  };
+
+  bool alignHead(int head, double t_s, Quat& q_out, bool& extrapolated) const;
+  bool phaseAt(double t_s, double& u_rad, uint16_t& flags) const;
+
+  CompensatorConfig config_;
+  Quat q_body_from_sensor_[kHeadCount];
+  PairGeometry pair_geometry_[kPairCount];
+  bool configured_;
+
+  CoefficientTable table_;
+  bool has_table_;
+
+  HeadHistory heads_[kHeadCount];
+  bool have_gps_;
+  double gps_t_s_;
+  double gps_u_rad_;
+  double gps_u_rate_rad_s_;
+
+  bool have_epoch_;
+  double last_epoch_s_;
+
+  CompensatorCounters counters_;
+};
+
+}  // namespace lfe

@@ -1,0 +1,44 @@
+// Rotation helpers: the ONE wire <-> Eigen quaternion conversion point, and the datum rotation
+// in the ICD's yaw/roll/pitch order (docs/icd/README.md, section Rotations).
+//
+// Conventions (BRIEF.md): Hamilton quaternions, scalar first on the wire. q_a_from_b maps b-frame
+// vectors into frame a: v_a = q_a_from_b * v_b * conj(q_a_from_b). Compositions read right to
+// left: q_a_from_c = q_a_from_b * q_b_from_c.
+//
+// Datum angles (psi yaw about z, phi roll about x, theta pitch about y), active rotations:
+//   R_target_from_source = Rz(psi) Rx(phi) Ry(theta)
+// so for small angles R ~ I + [(phi, theta, psi)]x. Requirement IDs: docs/design/math.md (ROT-xxx).
+#pragma once
+
+#include "common/eigen.hpp"
+#include "common/types.hpp"
+
+namespace lfe::math {
+
+// Wire (w, x, y, z) -> Eigen. No normalisation here: callers decide.
+inline Quat toEigen(const WireQuat& q) { return Quat(q.w, q.x, q.y, q.z); }
+inline WireQuat toWire(const Quat& q) { return WireQuat{q.w(), q.x(), q.y(), q.z()}; }
+
+// q_target_from_source for datum angles [yaw, roll, pitch] in rad. |angle| <= 1 deg is the
+// table's bound; beyond 0.04 rad the general sin/cos kernel is used (still exact).
+Quat datumRotation(const double angles_rad[3]);
+
+// Inverse of datumRotation for R_target_from_source (any angle; pitch/yaw via atan2, roll via
+// atan2(R21, sqrt(R01^2 + R11^2)) so that |roll| <= pi/2). Ground code uses this to form the
+// series Delta_source->target (seed 2.2: R = (R_target)^T R_source).
+void datumAngles(const Mat3& R_target_from_source, double angles_rad[3]);
+
+// q_j2000_from_target = q_j2000_from_source * conj(q_target_from_source(angles)).
+Quat applyDatumCorrection(const Quat& q_j2000_from_source, const double angles_rad[3]);
+
+// Boresight (+Z of the sensor frame) expressed in the frame q maps into: the third column of R(q).
+// q must be unit.
+inline Vec3 boresightOf(const Quat& q) {
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  return Vec3(2.0 * (x * z + w * y), 2.0 * (y * z - w * x), 1.0 - 2.0 * (x * x + y * y));
+}
+
+// Rotation angle [rad] between two unit quaternions (0..pi), via atan2 (no acos: accurate at 0).
+double angleBetween(const Quat& a, const Quat& b);
+
+}  // namespace lfe::math

@@ -1,0 +1,47 @@
+// HAL ports: what the on-board component needs from the platform. Drivers implement them; the
+// component never blocks on them and never sees an exception. Status enums, no heap.
+// Host implementations (file-backed) live in hal/host/.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace lfe::hal {
+
+enum class PortStatus : uint8_t {
+  Ok = 0,     // one packet delivered into the caller's buffer
+  Empty = 1,  // nothing (more) has arrived
+  Error = 2   // the driver failed (counted; the cycle goes on)
+};
+
+enum class SendStatus : uint8_t { SendOk = 0, Retry = 1, Error = 2 };
+
+// One star-tracker bus (all three heads; the APID tells the head). Delivers whole packets as
+// received, undecoded: checking is the codec's job, so every packet is counted in one place.
+class StarSensorPort {
+ public:
+  virtual PortStatus receive(uint8_t* buf, size_t capacity, size_t& length) = 0;
+
+ protected:
+  ~StarSensorPort() = default;
+};
+
+// The GPS receiver's navigation packets.
+class GpsPort {
+ public:
+  virtual PortStatus receive(uint8_t* buf, size_t capacity, size_t& length) = 0;
+
+ protected:
+  ~GpsPort() = default;
+};
+
+// Telemetry out (corrected attitude, diagnostics).
+class TelemetrySink {
+ public:
+  virtual SendStatus send(const uint8_t* packet, size_t length) = 0;
+
+ protected:
+  ~TelemetrySink() = default;
+};
+
+}  // namespace lfe::hal

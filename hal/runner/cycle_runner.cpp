@@ -1,0 +1,137 @@
+#include "runner/cycle_runner.hpp"
+
+#include "codec/packets.hpp"
+#include "codec/space_packet.hpp"
+#include "common/poison.hpp"
+
+namespace lfe::hal {
+namespace {
+
+// Which counter a refused star-bus packet belongs to: the head its APID names, if it names one.
+Source starSourceOf(const uint8_t* buf, size_t len) {
+  PacketInfo info{};
+  if (peekPacket(buf, len, info)) {
+    if (info.apid == kApidStarA) return Source::HeadA;
+    if (info.apid == kApidStarB) return Source::HeadB;
+    if (info.apid == kApidStarC) return Source::HeadC;
+  }
+  return Source::Unknown;
+}
+
+}  // namespace
+
+CycleRunner::CycleRunner(Compensator& compensator, StarSensorPort& star, GpsPort& gps,
+                         TelemetrySink& tm, uint32_t diagnostics_every_n_cycles)
+    : compensator_(compensator),
+      star_(star),
+      gps_(gps),
+      tm_(tm),
+      diag_every_(diagnostics_every_n_cycles),
+      cycle_(0),
+      att_seq_(0),
+      diag_seq_(0),
+      counters_(),
+      buf_() {}
+
+void CycleRunner::drainStar() {
+  for (int i = 0; i < kMaxPacketsPerPort; ++i) {
+    size_t len = 0;
+    const PortStatus st = star_.receive(buf_, sizeof buf_, len);
+    if (st == PortStatus::Empty) {
+      return;
+    }
+    if (st == PortStatus::Error) {
+      ++counters_.port_errors;
+      return;
+    }
+    StarSample sample{};
+    const Reject r = decodeStarSample(buf_, len, sample);
+    if (r == Reject::None) {
+      (void)compensator_.ingestStar(sample);
+    } else {
+      compensator_.countRejected(starSourceOf(buf_, len), r);
+    }
+  }
+  ++counters_.drain_limit_hits;
+}
+
+void CycleRunner::drainGps() {
+  for (int i = 0; i < kMaxPacketsPerPort; ++i) {
+    size_t len = 0;
+    const PortStatus st = gps_.receive(buf_, sizeof buf_, len);
+    if (st == PortStatus::Empty) {
+      return;
+    }
+    if (st == PortStatus::Error) {
+      ++counters_.port_errors;
+      return;
+    }
+    GpsFix fix{};
+    const Reject r = decodeGpsFix(buf_, len, fix);
+    if (r == Reject::None) {
+      (void)compensator_.ingestGps(fix);
+    } else {
+      compensator_.countRejected(Source::Gps, r);
+    }
+  }
+  ++counters_.drain_limit_hits;
+}
+
+void CycleRunner::sendTm(const CycleOutput& out) {
+  uint8_t pkt[kMaxMissionPacketBytes];
+  AttitudeTm att{};
+  att.seq_count = att_seq_;
+  att.t_s = out.t_s;
+  att.q_j2000_from_cam = out.q_j2000_from_cam;
+  att.mode = static_cast<uint8_t>(out.mode);
+  att.flags = out.flags;
+  att.table_id = out.table_id;
+  att.phase_rad = out.phase_rad;
+  att_seq_ = static_cast<uint16_t>((att_seq_ + 1u) & kSeqCountMask);
+  size_t n = encodeAttitudeTm(att, pkt, sizeof pkt);
+  SendStatus st = tm_.send(pkt, n);
+  counters_.tm_sent += st == SendStatus::SendOk ? 1u : 0u;
+  counters_.tm_retry += st == SendStatus::Retry ? 1u : 0u;
+  counters_.tm_errors += st == SendStatus::Error ? 1u : 0u;
+
+  if (diag_every_ == 0u || (cycle_ % diag_every_) != 0u) {
+    return;
+  }
+  DiagnosticsTm diag{};
+  diag.seq_count = diag_seq_;
+  diag_seq_ = static_cast<uint16_t>((diag_seq_ + 1u) & kSeqCountMask);
+  diag.t_s = out.t_s;
+  diag.mode = static_cast<uint8_t>(out.mode);
+  diag.iba_valid_mask = out.iba_valid_mask;
+  for (int i = 0; i < 3; ++i) {
+    diag.iba_deviation_rad[i] = out.iba_deviation_rad[i];
+    diag.internal_correction_rad[i] = out.internal_correction_rad[i];
+    diag.external_correction_rad[i] = out.external_correction_rad[i];
+  }
+  const CompensatorCounters& c = compensator_.counters();
+  for (int s = 0; s < kDiagAcceptedSlots; ++s) {
+    diag.accepted[s] = c.accepted[s];
+  }
+  for (int r = 1; r < kRejectCount; ++r) {
+    uint32_t sum = 0;
+    for (int s = 0; s < kSourceCount; ++s) {
+      sum += c.rejected[s][r];
+    }
+    diag.rejected[r] = sum;
+  }
+  n = encodeDiagnosticsTm(diag, pkt, sizeof pkt);
+  st = tm_.send(pkt, n);
+  counters_.tm_sent += st == SendStatus::SendOk ? 1u : 0u;
+  counters_.tm_retry += st == SendStatus::Retry ? 1u : 0u;
+  counters_.tm_errors += st == SendStatus::Error ? 1u : 0u;
+}
+
+void CycleRunner::runCycle(double t_s, CycleOutput& out) {
+  drainGps();  // GPS first: the phase of this cycle may come from a fix that just arrived
+  drainStar();
+  compensator_.step(t_s, out);
+  sendTm(out);
+  ++cycle_;
+}
+
+}  // namespace lfe::hal

@@ -1,0 +1,52 @@
+// The on-board cycle glue: drain the ports, decode with the one codec, feed the compensator,
+// step it, encode and send TM. The same code runs on the board and in host replay.
+// Requirement IDs: docs/design/runner.md (RUN-xxx).
+#pragma once
+
+#include <cstdint>
+
+#include "compensator/compensator.hpp"
+#include "ports.hpp"
+
+namespace lfe::hal {
+
+struct RunnerCounters {
+  uint32_t port_errors;        // a port returned Error
+  uint32_t drain_limit_hits;   // a port still had packets after kMaxPacketsPerPort (left for later)
+  uint32_t tm_sent;
+  uint32_t tm_retry;           // sink asked to retry: the packet is dropped and counted
+  uint32_t tm_errors;
+};
+
+class CycleRunner {
+ public:
+  // Bounded work per cycle: a port delivering more waits until the next cycle (nothing is lost).
+  static constexpr int kMaxPacketsPerPort = 64;
+  static constexpr size_t kMaxPacketBytes = 512;
+
+  CycleRunner(Compensator& compensator, StarSensorPort& star, GpsPort& gps, TelemetrySink& tm,
+              uint32_t diagnostics_every_n_cycles);
+
+  // One cycle at epoch t_s: drain, ingest, step, send attitude TM (and diagnostics TM every n).
+  void runCycle(double t_s, CycleOutput& out);
+
+  const RunnerCounters& counters() const { return counters_; }
+
+ private:
+  void drainStar();
+  void drainGps();
+  void sendTm(const CycleOutput& out);
+
+  Compensator& compensator_;
+  StarSensorPort& star_;
+  GpsPort& gps_;
+  TelemetrySink& tm_;
+  uint32_t diag_every_;
+  uint32_t cycle_;
+  uint16_t att_seq_;
+  uint16_t diag_seq_;
+  RunnerCounters counters_;
+  uint8_t buf_[kMaxPacketBytes];
+};
+
+}  // namespace lfe::hal

@@ -1,0 +1,113 @@
+// lfe-bench: benchmarks of the on-board code.
+//   lfe-bench step N   N compensator cycles in three-head mode, M = 8, internal and external
+//                      corrections, every check on, over decoded inputs prepared before the loop.
+// Instruction counts: run under `valgrind --tool=callgrind` for two N and take the difference
+// quotient (the preparation is the same for every N, so it cancels).
+#include <chrono>
+#include <cinttypes>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "compensator/compensator.hpp"
+#include "core/simple_scenario.hpp"
+#include "math/rotation.hpp"
+#include "table/table.hpp"
+
+namespace {
+
+struct PreparedCycle {
+  lfe::StarSample star[3];
+  bool has_gps;
+  lfe::GpsFix gps;
+};
+
+constexpr int kPrepared = 1000;  // 100 s of inputs, replayed in blocks shifted in time
+
+std::vector<PreparedCycle> prepare(const lfe::sim::SimpleScenario& s) {
+  std::vector<PreparedCycle> v(kPrepared);
+  const double period = s.mission.cycle_period_s;
+  for (int i = 0; i < kPrepared; ++i) {
+    PreparedCycle& c = v[static_cast<size_t>(i)];
+    const double t = s.t_start_s + i * period;
+    const lfe::sim::OrbitState o = lfe::sim::orbitAt(s, t);
+    for (int h = 0; h < 3; ++h) {
+      lfe::Quat q = lfe::sim::bodyAttitude(o) * lfe::sim::headInstallationTrue(s, h, o.u_rad);
+      q.normalize();
+      c.star[h] = lfe::StarSample{static_cast<lfe::Head>(h), 0, t, lfe::math::toWire(q),
+                                  lfe::star_status::kAttitudeValid | lfe::star_status::kTracking, 12};
+    }
+    c.has_gps = (i % 10) == 0;
+    c.gps = lfe::GpsFix{};
+    c.gps.t_s = t;
+    for (int k = 0; k < 3; ++k) {
+      c.gps.r_ecef_m[k] = o.r_ecef_m[k];
+      c.gps.v_ecef_m_s[k] = o.v_ecef_m_s[k];
+    }
+    c.gps.status = lfe::gps_status::kFixValid;
+    c.gps.sats_used = 9;
+  }
+  return v;
+}
+
+int step(long n) {
+  const lfe::sim::SimpleScenario s = lfe::sim::defaultSimpleScenario();
+  const std::vector<PreparedCycle> inputs = prepare(s);
+  uint8_t img[lfe::kMaxTableImageSize];
+  lfe::CoefficientTable table = lfe::sim::trueTable(s, 1);
+  table.valid_until_gps_s = 0xFFFFFFF0u;  // long runs stay inside the window
+  const size_t len = lfe::encodeTable(table, img, sizeof img);
+
+  static lfe::Compensator comp;  // static: as on board (no stack-hungry object)
+  if (comp.configure(s.mission.compensator) != lfe::ConfigStatus::Ok ||
+      comp.installTable(img, len) != lfe::TableStatus::Ok) {
+    std::fprintf(stderr, "lfe-bench: setup failed\n");
+    return 1;
+  }
+  const double block_s = kPrepared * s.mission.cycle_period_s;
+  uint64_t checksum = 0;
+  uint32_t bad = 0;
+  lfe::CycleOutput out{};
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long i = 0; i < n; ++i) {
+    const PreparedCycle& c = inputs[static_cast<size_t>(i % kPrepared)];
+    const double shift = static_cast<double>(i / kPrepared) * block_s;
+    lfe::StarSample st[3] = {c.star[0], c.star[1], c.star[2]};
+    for (auto& x : st) {
+      x.t_s += shift;
+      (void)comp.ingestStar(x);
+    }
+    if (c.has_gps) {
+      lfe::GpsFix g = c.gps;
+      g.t_s += shift;
+      (void)comp.ingestGps(g);
+    }
+    comp.step(c.star[0].t_s + shift, out);
+    uint64_t bits;
+    std::memcpy(&bits, &out.q_j2000_from_cam.x, sizeof bits);
+    checksum = (checksum * 1099511628211ull) ^ bits;
+    const uint16_t want = lfe::out_flags::kAttitudeValid | lfe::out_flags::kInternalCorrected |
+                          lfe::out_flags::kExternalCorrected;
+    bad += (out.flags & want) != want || out.mode != lfe::Mode::ABC;
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  const double ns = std::chrono::duration<double, std::nano>(t1 - t0).count();
+  std::printf("cycles=%ld checksum=%016" PRIx64 " not_fully_corrected=%u ns_per_cycle=%.1f\n", n, checksum,
+              bad, n > 0 ? ns / static_cast<double>(n) : 0.0);
+  return bad == 0 ? 0 : 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"lfe-bench: benchmarks of the on-board code"};
+  app.require_subcommand(1);
+  auto* st = app.add_subcommand("step", "N compensator cycles: three heads, M = 8, both corrections");
+  long n = 0;
+  st->add_option("N", n, "number of cycles")->required()->check(CLI::NonNegativeNumber);
+  CLI11_PARSE(app, argc, argv);
+  if (st->parsed()) return step(n);
+  return 0;
+}

@@ -1,0 +1,22 @@
+// Attitude error of a replay against the truth of a recording (camera frame, arcsec).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace lfe::sim {
+
+struct CompareResult {
+  uint64_t matched = 0;         // replay rows with a truth row at the same epoch
+  uint64_t valid = 0;           // of those, with attitude_valid set
+  double rms_arcsec = 0.0;      // RMS angle between replay and truth camera attitude (valid rows)
+  double max_arcsec = 0.0;
+  double rms_by_mode_arcsec[8] = {};
+  uint64_t rows_by_mode[8] = {};
+};
+
+// truth_csv: as written by the scenario writer; replay_csv: lfe-sim replay output (decimal).
+// Throws std::runtime_error on unreadable or malformed files.
+CompareResult compareToTruth(const std::string& truth_csv, const std::string& replay_csv);
+
+}  // namespace lfe::sim

@@ -1,0 +1,30 @@
+// Mission configuration shared by the scenario writer and the replay: head installations, the
+// compensator's limits and the cycle timing. JSON file (docs/icd/mission-config.md).
+#pragma once
+
+#include <string>
+
+#include "compensator/compensator.hpp"
+
+namespace lfe::sim {
+
+struct Mission {
+  CompensatorConfig compensator;
+  double cycle_period_s = 0.1;      // on-board cycle: 10 Hz
+  double replay_lag_s = 0.25;       // a cycle at epoch t runs once packets up to t + lag arrived
+  uint32_t diagnostics_every_n = 10;
+};
+
+// Three heads 40 deg from zenith (body -z) at azimuths 0, 110 and 235 deg, each rolled about its
+// boresight: inter-boresight angles 63.5, 69.5 and 69.5 deg.
+Mission defaultMission();
+
+// Installation from boresight direction (tilt from body -z, azimuth from body +x towards +y) and
+// roll about the boresight, all in degrees: q_body_from_sensor = Rz(az) Ry(180 - tilt) Rz(roll).
+WireQuat installation(double tilt_deg, double azimuth_deg, double roll_deg);
+
+// Throws std::runtime_error with a message naming the file and the field.
+Mission loadMission(const std::string& path);
+void saveMission(const std::string& path, const Mission& mission);
+
+}  // namespace lfe::sim

@@ -1,0 +1,204 @@
+#include "core/replay.hpp"
+
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <stdexcept>
+
+#include "codec/packets.hpp"
+#include "table/table.hpp"
+
+namespace lfe::sim {
+namespace {
+
+constexpr double kRadToArcsec = 648000.0 / M_PI;
+
+const char* const kFlagNames[16] = {"attitude_valid", "internal_corrected", "external_corrected",
+                                    "extrapolated", "degraded", "single_head", "no_table",
+                                    "table_out_of_window", "mode_uncalibrated", "phase_unavailable",
+                                    "phase_propagated", "external_out_of_coverage", "iba_alarm",
+                                    "bit13", "bit14", "bit15"};
+const char* const kSourceNames[kSourceCount] = {"head_a", "head_b", "head_c", "gps", "unknown"};
+
+std::vector<uint8_t> readFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error("cannot open '" + path + "'");
+  return std::vector<uint8_t>(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+}
+
+void putDouble(std::string& s, double v, bool hex, double scale) {
+  char b[40];
+  if (hex) {
+    uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    std::snprintf(b, sizeof b, ",%016" PRIx64, bits);
+  } else {
+    std::snprintf(b, sizeof b, ",%.17g", v * scale);
+  }
+  s += b;
+}
+
+}  // namespace
+
+std::string csvHeader(bool hex) {
+  const char* u = hex ? "rad" : "arcsec";
+  std::string h = "t_gps_s,qw,qx,qy,qz,mode,flags,table_id,phase_rad,extrapolated_mask,iba_valid_mask";
+  const char* pairs[3] = {"ab", "ac", "bc"};
+  const char* axes[3] = {"yaw", "roll", "pitch"};
+  for (const char* p : pairs) h += std::string(",iba_dev_") + p + "_" + u;
+  for (const char* a : axes) h += std::string(",int_") + a + "_" + u;
+  for (const char* a : axes) h += std::string(",ext_") + a + "_" + u;
+  return h + "\n";
+}
+
+std::string csvRow(const CycleOutput& o, bool hex) {
+  std::string s;
+  char b[64];
+  if (hex) {
+    uint64_t bits;
+    std::memcpy(&bits, &o.t_s, sizeof bits);
+    std::snprintf(b, sizeof b, "%016" PRIx64, bits);
+  } else {
+    std::snprintf(b, sizeof b, "%.6f", o.t_s);
+  }
+  s += b;
+  putDouble(s, o.q_j2000_from_cam.w, hex, 1.0);
+  putDouble(s, o.q_j2000_from_cam.x, hex, 1.0);
+  putDouble(s, o.q_j2000_from_cam.y, hex, 1.0);
+  putDouble(s, o.q_j2000_from_cam.z, hex, 1.0);
+  std::snprintf(b, sizeof b, ",%u,0x%04x,%u", static_cast<unsigned>(o.mode), o.flags, o.table_id);
+  s += b;
+  putDouble(s, o.phase_rad, hex, 1.0);
+  std::snprintf(b, sizeof b, ",%u,%u", o.extrapolated_mask, o.iba_valid_mask);
+  s += b;
+  for (double v : o.iba_deviation_rad) putDouble(s, v, hex, kRadToArcsec);
+  for (double v : o.internal_correction_rad) putDouble(s, v, hex, kRadToArcsec);
+  for (double v : o.external_correction_rad) putDouble(s, v, hex, kRadToArcsec);
+  return s + "\n";
+}
+
+ReplaySummary runReplay(const ReplayOptions& opt) {
+  ReplaySummary sum;
+  Compensator comp;
+  const ConfigStatus cs = comp.configure(opt.mission.compensator);
+  if (cs != ConfigStatus::Ok) {
+    throw std::runtime_error("mission configuration rejected by the compensator (status " +
+                             std::to_string(static_cast<int>(cs)) + ")");
+  }
+  if (!opt.table_path.empty()) {
+    const std::vector<uint8_t> img = readFile(opt.table_path);
+    const TableStatus ts = comp.installTable(img.data(), img.size());
+    if (ts != TableStatus::Ok) {
+      throw std::runtime_error("table '" + opt.table_path + "' rejected: " + tableStatusName(ts));
+    }
+    sum.table_id = comp.table().table_id;
+    sum.table_status = "ok";
+  }
+
+  hal::host::RecordedStream stream;
+  std::string err;
+  if (!stream.open(opt.telemetry_path, err)) throw std::runtime_error(err);
+  hal::host::StreamStarPort star(stream);
+  hal::host::StreamGpsPort gps(stream);
+  hal::host::FileTelemetrySink tm;
+  if (!opt.tm_path.empty() && !tm.open(opt.tm_path, err)) throw std::runtime_error(err);
+  hal::CycleRunner runner(comp, star, gps, tm, opt.mission.diagnostics_every_n);
+
+  std::FILE* csv = nullptr;
+  if (!opt.out_csv.empty()) {
+    csv = std::fopen(opt.out_csv.c_str(), "w");
+    if (!csv) throw std::runtime_error("cannot write '" + opt.out_csv + "'");
+    std::fputs(csvHeader(opt.hex).c_str(), csv);
+  }
+
+  double t_first = 0.0;
+  if (!stream.firstTime(t_first)) {
+    if (csv) std::fclose(csv);
+    throw std::runtime_error("'" + opt.telemetry_path + "' holds no time-tagged packet");
+  }
+  const double period = opt.mission.cycle_period_s;
+  double k = std::ceil(t_first / period);
+  double next_progress = 0.01;
+  CycleOutput out{};
+  while (!stream.exhausted()) {
+    const double t = k * period;
+    stream.setHorizon(t + opt.mission.replay_lag_s);
+    runner.runCycle(t, out);
+    ++sum.cycles;
+    for (int b = 0; b < 16; ++b) {
+      if ((out.flags >> b) & 1u) ++sum.flag_counts[b];
+    }
+    if (csv) std::fputs(csvRow(out, opt.hex).c_str(), csv);
+    if (opt.progress && stream.fileBytes() > 0) {
+      const double frac = static_cast<double>(stream.stats().bytes_read) /
+                          static_cast<double>(stream.fileBytes());
+      if (frac >= next_progress) {
+        opt.progress(frac);
+        next_progress = frac + 0.01;
+      }
+    }
+    k += 1.0;
+  }
+  if (csv && std::fclose(csv) != 0) throw std::runtime_error("write error on '" + opt.out_csv + "'");
+  sum.stream = stream.stats();
+  sum.packets_received = sum.stream.packets_read;
+  sum.counters = comp.counters();
+  sum.runner = runner.counters();
+  return sum;
+}
+
+std::string formatSummary(const ReplaySummary& s) {
+  std::ostringstream o;
+  uint64_t accepted = 0, rejected = 0;
+  for (int src = 0; src < kSourceCount; ++src) {
+    accepted += s.counters.accepted[src];
+    for (int r = 1; r < kRejectCount; ++r) rejected += s.counters.rejected[src][r];
+  }
+  o << "replay: cycles " << s.cycles << ", table " << (s.table_id ? std::to_string(s.table_id) : "none")
+    << "\n";
+  o << "packets: received " << s.packets_received << ", accepted " << accepted << ", rejected "
+    << rejected << (accepted + rejected == s.packets_received ? " (all accounted for)" : " (MISMATCH)")
+    << "\n";
+  o << "accepted by source:";
+  for (int src = 0; src < kSourceCount; ++src) o << " " << kSourceNames[src] << "=" << s.counters.accepted[src];
+  o << "\n";
+  o << "rejected by reason:";
+  bool any = false;
+  for (int r = 1; r < kRejectCount; ++r) {
+    uint64_t n = 0;
+    std::string by;
+    for (int src = 0; src < kSourceCount; ++src) {
+      if (s.counters.rejected[src][r]) {
+        n += s.counters.rejected[src][r];
+        by += std::string(by.empty() ? "" : ",") + kSourceNames[src] + ":" +
+              std::to_string(s.counters.rejected[src][r]);
+      }
+    }
+    if (n) {
+      o << " " << hal::rejectName(static_cast<Reject>(r)) << "=" << n << " (" << by << ")";
+      any = true;
+    }
+  }
+  o << (any ? "" : " none") << "\n";
+  o << "stream: bytes " << s.stream.bytes_read << ", skipped " << s.stream.bytes_skipped
+    << ", truncated tail " << s.stream.truncated_tail << "\n";
+  o << "modes:";
+  const char* modes[8] = {"none", "A", "B", "AB", "C", "AC", "BC", "ABC"};
+  for (int m = 0; m < 8; ++m) {
+    if (s.counters.cycles_by_mode[m]) o << " " << modes[m] << "=" << s.counters.cycles_by_mode[m];
+  }
+  o << "\nflags:";
+  for (int b = 0; b < 16; ++b) {
+    if (s.flag_counts[b]) o << " " << kFlagNames[b] << "=" << s.flag_counts[b];
+  }
+  o << "\ntm: sent " << s.runner.tm_sent << ", retry " << s.runner.tm_retry << ", errors "
+    << s.runner.tm_errors << "; port errors " << s.runner.port_errors << ", drain limit hits "
+    << s.runner.drain_limit_hits << "\n";
+  return o.str();
+}
+
+}  // namespace lfe::sim

@@ -1,0 +1,50 @@
+// Host replay: recorded telemetry through the on-board code (hal CycleRunner + fsw Compensator)
+// exactly as the board runs it, one CSV row per cycle, and a summary of every packet's fate.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "compensator/compensator.hpp"
+#include "core/mission.hpp"
+#include "host/recorded_stream.hpp"
+#include "runner/cycle_runner.hpp"
+
+namespace lfe::sim {
+
+struct ReplayOptions {
+  std::string telemetry_path;
+  std::string table_path;   // empty: no table
+  std::string out_csv;      // empty: no CSV
+  std::string tm_path;      // empty: TM not written
+  bool hex = false;         // doubles as IEEE-754 bit patterns (16 hex digits), raw rad values
+  Mission mission = defaultMission();
+  // Called every ~1% of the file with the fraction read (progress on long replays).
+  std::function<void(double)> progress;
+};
+
+struct ReplaySummary {
+  uint64_t cycles = 0;
+  uint64_t packets_received = 0;  // framed packets handed to the ports
+  hal::host::StreamStats stream;
+  CompensatorCounters counters{};
+  hal::RunnerCounters runner{};
+  uint64_t flag_counts[16] = {};
+  uint16_t table_id = 0;
+  std::string table_status = "none";
+};
+
+// Throws std::runtime_error for unreadable input, an invalid table or mission.
+ReplaySummary runReplay(const ReplayOptions& options);
+
+// Writes the human-readable summary (cycles, packets accepted, rejected by reason and source).
+std::string formatSummary(const ReplaySummary& s);
+
+// The CSV header and one row (shared by the tool and the golden test).
+std::string csvHeader(bool hex);
+std::string csvRow(const CycleOutput& out, bool hex);
+
+}  // namespace lfe::sim

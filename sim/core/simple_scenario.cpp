@@ -1,0 +1,328 @@
+#include "core/simple_scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <stdexcept>
+#include <sys/stat.h>
+
+#include "attitude/attitude.hpp"
+#include "codec/cuc.hpp"
+#include "codec/packets.hpp"
+#include "math/rotation.hpp"
+
+namespace lfe::sim {
+namespace {
+
+constexpr double kPi = M_PI;
+constexpr double kDeg = kPi / 180.0;
+constexpr double kArcsec = kPi / 648000.0;
+constexpr double kMu = 3.986004418e14;           // [m^3/s^2] WGS84 GM
+constexpr double kEarthRadius = 6378137.0;       // [m] WGS84 a
+constexpr double kOmegaEarth = 7.2921151467e-5;  // [rad/s] WGS84
+
+double series(const double c[1 + 2 * kLfeHarmonics], double u) {
+  double v = c[0];
+  for (int n = 1; n <= kLfeHarmonics; ++n) {
+    v += c[2 * n - 1] * std::cos(n * u) + c[2 * n] * std::sin(n * u);
+  }
+  return v;
+}
+
+Quat rotationVector(const Vec3& theta_rad) {
+  const double a = theta_rad.norm();
+  if (a == 0.0) {
+    return Quat::Identity();
+  }
+  return Quat(Eigen::AngleAxisd(a, theta_rad / a));
+}
+
+Mat3 rotZ(double a) {
+  Mat3 m;
+  m << std::cos(a), -std::sin(a), 0.0, std::sin(a), std::cos(a), 0.0, 0.0, 0.0, 1.0;
+  return m;
+}
+
+// Time tag as the codec will carry it (CUC, 2^-24 s), so truth and packets agree exactly.
+double wireTime(double t_s) {
+  uint32_t coarse = 0, fine = 0;
+  hal::secondsToCuc(t_s, coarse, fine);
+  return hal::cucToSeconds(coarse, fine);
+}
+
+void ensureDir(const std::string& dir) {
+  struct stat st{};
+  if (stat(dir.c_str(), &st) == 0) {
+    if (!S_ISDIR(st.st_mode)) {
+      throw std::runtime_error("'" + dir + "' exists and is not a directory");
+    }
+    return;
+  }
+  if (mkdir(dir.c_str(), 0755) != 0) {
+    throw std::runtime_error("cannot create directory '" + dir + "'");
+  }
+}
+
+struct Event {
+  double t_s;
+  int kind;  // 0..2 head, 3 GPS
+};
+
+}  // namespace
+
+Outage parseOutage(const std::string& text) {
+  const size_t c1 = text.find(':');
+  const size_t c2 = c1 == std::string::npos ? c1 : text.find(':', c1 + 1);
+  if (c1 != 1 || c2 == std::string::npos || text[0] < 'A' || text[0] > 'C') {
+    throw std::invalid_argument("outage '" + text + "': expected HEAD:FROM:TO, e.g. A:100:160");
+  }
+  Outage o{text[0] - 'A', std::stod(text.substr(2, c2 - 2)), std::stod(text.substr(c2 + 1))};
+  if (!(o.to_s > o.from_s)) throw std::invalid_argument("outage '" + text + "': TO must exceed FROM");
+  return o;
+}
+
+SimpleScenario defaultSimpleScenario() {
+  SimpleScenario s;
+  // Rotation vectors about sensor x, y, z: {c0, cos u, sin u, cos 2u, sin 2u} [arcsec].
+  const LfeSeries a = {{{0, 8, 0, 0, 3}, {0, 0, 6, 0, 0}, {0, 15, 0, 0, 0}}};
+  const LfeSeries b = {{{0, -7, 0, 0, 0}, {0, 0, 5, 2, 0}, {0, 0, -10, 0, 0}}};
+  const LfeSeries c = {{{0, 30, 0, 0, 6}, {0, 0, 25, 0, 0}, {0, 12, 0, 0, 0}}};
+  s.head_lfe[0] = a;
+  s.head_lfe[1] = b;
+  s.head_lfe[2] = c;
+  // Camera against body: yaw 0..15", roll -20..10", pitch 10..40".
+  s.camera_lfe = {{{7.5, 0, 7.5, 0, 0}, {-5, 15, 0, 0, 0}, {25, 0, 15, 0, 0}}};
+  return s;
+}
+
+OrbitState orbitAt(const SimpleScenario& s, double t_s) {
+  const double a = kEarthRadius + s.altitude_m;
+  const double n = std::sqrt(kMu / (a * a * a));
+  const double dt = t_s - s.t_start_s;
+  const double u = s.u0_deg * kDeg + n * dt;
+  const double i = s.inclination_deg * kDeg;
+  const double raan = s.raan_deg * kDeg;
+  const double cu = std::cos(u), su = std::sin(u), ci = std::cos(i), si = std::sin(i);
+  const double co = std::cos(raan), so = std::sin(raan);
+  OrbitState o;
+  o.r_j2000_m = a * Vec3(co * cu - so * su * ci, so * cu + co * su * ci, su * si);
+  o.v_j2000_m_s = a * n * Vec3(-co * su - so * cu * ci, -so * su + co * cu * ci, cu * si);
+  const Mat3 R_ecef_from_j2000 = rotZ(-(s.earth_angle0_deg * kDeg + kOmegaEarth * dt));
+  const Vec3 omega(0.0, 0.0, kOmegaEarth);
+  o.r_ecef_m = R_ecef_from_j2000 * o.r_j2000_m;
+  o.v_ecef_m_s = R_ecef_from_j2000 * (o.v_j2000_m_s - omega.cross(o.r_j2000_m));
+  o.u_rad = std::fmod(u, 2.0 * kPi);
+  return o;
+}
+
+Quat bodyAttitude(const OrbitState& o) {
+  // x along track (velocity), z nadir, y = z x x (minus the orbit normal).
+  const Vec3 z = -o.r_j2000_m.normalized();
+  const Vec3 x = o.v_j2000_m_s.normalized();
+  const Vec3 y = z.cross(x).normalized();
+  Mat3 R;
+  R.col(0) = y.cross(z);
+  R.col(1) = y;
+  R.col(2) = z;
+  return Quat(R).normalized();
+}
+
+Quat headInstallationTrue(const SimpleScenario& s, int head, double u_rad) {
+  const LfeSeries& l = s.head_lfe[head];
+  const Vec3 theta(series(l.c[0], u_rad), series(l.c[1], u_rad), series(l.c[2], u_rad));
+  return (math::toEigen(s.mission.compensator.q_body_from_sensor[head]) *
+          rotationVector(theta * kArcsec)).normalized();
+}
+
+Quat cameraTrue(const SimpleScenario& s, double u_rad) {
+  const double angles[3] = {series(s.camera_lfe.c[0], u_rad) * kArcsec,
+                            series(s.camera_lfe.c[1], u_rad) * kArcsec,
+                            series(s.camera_lfe.c[2], u_rad) * kArcsec};
+  return math::datumRotation(angles);  // q_body_from_cam
+}
+
+CoefficientTable trueTable(const SimpleScenario& s, uint16_t table_id) {
+  constexpr int kGrid = 64;  // exact for band-limited functions up to harmonic 31
+  CoefficientTable t{};
+  t.table_id = table_id;
+  t.created_gps_s = static_cast<uint32_t>(s.t_start_s);
+  t.valid_from_gps_s = static_cast<uint32_t>(s.t_start_s - 86400.0);
+  t.valid_until_gps_s = static_cast<uint32_t>(s.t_start_s + 30.0 * 86400.0);
+  t.reference = Pair::BC;
+  t.phase_source = PhaseSource::ArgumentOfLatitude;
+  t.harmonics = kMaxHarmonics;
+  t.ext_cover_start_rad = 0.0;
+  t.ext_cover_length_rad = 2.0 * kPi;
+  const SetId present[] = {SetId::AB, SetId::AC, SetId::A, SetId::B, SetId::C, SetId::Ext};
+  for (SetId id : present) {
+    t.set_mask = static_cast<uint8_t>(t.set_mask | (1u << static_cast<unsigned>(id)));
+  }
+
+  Quat q_nom[3];
+  Vec3 b_nom[3];
+  for (int h = 0; h < 3; ++h) {
+    q_nom[h] = math::toEigen(s.mission.compensator.q_body_from_sensor[h]).normalized();
+    b_nom[h] = math::boresightOf(q_nom[h]);
+  }
+  PairGeometry geom[3];
+  for (int p = 0; p < 3; ++p) {
+    makePairGeometry(b_nom[static_cast<int>(kPairFirst[p])], b_nom[static_cast<int>(kPairSecond[p])],
+                     geom[p]);
+  }
+
+  // series[set][axis][k] of datum angles [arcsec] on the grid.
+  static double f[kSetCount][3][kGrid];
+  for (int k = 0; k < kGrid; ++k) {
+    const double u = 2.0 * kPi * k / kGrid;
+    Quat qh[3];
+    Vec3 b[3];
+    for (int h = 0; h < 3; ++h) {
+      qh[h] = headInstallationTrue(s, h, u);
+      b[h] = math::boresightOf(qh[h]);
+    }
+    Quat q_body_from_pair[3];
+    for (int p = 0; p < 3; ++p) {
+      PairAttitude pa;
+      pairAttitude(b[static_cast<int>(kPairFirst[p])], b[static_cast<int>(kPairSecond[p])], geom[p], pa);
+      q_body_from_pair[p] = pa.q_j2000_from_pair;  // "J2000" here is the body frame
+    }
+    const Mat3 R_ref_from_body = q_body_from_pair[2].toRotationMatrix().transpose();
+    auto put = [&](SetId id, const Mat3& R) {
+      double ang[3];
+      math::datumAngles(R, ang);
+      for (int a = 0; a < 3; ++a) f[static_cast<int>(id)][a][k] = ang[a] / kArcsec;
+    };
+    put(SetId::AB, R_ref_from_body * q_body_from_pair[0].toRotationMatrix());
+    put(SetId::AC, R_ref_from_body * q_body_from_pair[1].toRotationMatrix());
+    for (int h = 0; h < 3; ++h) {
+      put(static_cast<SetId>(3 + h), R_ref_from_body * (qh[h] * q_nom[h].conjugate()).toRotationMatrix());
+    }
+    put(SetId::Ext, cameraTrue(s, u).toRotationMatrix().transpose() * R_ref_from_body.transpose());
+  }
+  for (SetId id : present) {
+    const int si = static_cast<int>(id);
+    for (int a = 0; a < 3; ++a) {
+      AxisCoefficients& c = t.sets[si].axis[a];
+      double sum = 0.0;
+      for (int k = 0; k < kGrid; ++k) sum += f[si][a][k];
+      c.a0_arcsec = sum / kGrid;
+      for (int n = 1; n <= kMaxHarmonics; ++n) {
+        double ca = 0.0, sb = 0.0;
+        for (int k = 0; k < kGrid; ++k) {
+          const double u = 2.0 * kPi * k / kGrid;
+          ca += f[si][a][k] * std::cos(n * u);
+          sb += f[si][a][k] * std::sin(n * u);
+        }
+        c.a_arcsec[n - 1] = 2.0 * ca / kGrid;
+        c.b_arcsec[n - 1] = 2.0 * sb / kGrid;
+      }
+    }
+  }
+  return t;
+}
+
+WriteSummary writeSimpleScenario(const SimpleScenario& s, const std::string& out_dir) {
+  ensureDir(out_dir);
+  WriteSummary sum;
+  const double t_end = s.t_start_s + s.duration_s;
+
+  std::vector<Event> events;
+  for (int h = 0; h < 3; ++h) {
+    const double dt = 1.0 / s.head_rate_hz;
+    for (long k = 0;; ++k) {
+      const double t = s.t_start_s + s.head_offset_s[h] + static_cast<double>(k) * dt;
+      if (t >= t_end) break;
+      bool out = false;
+      for (const Outage& o : s.outages) {
+        const double rel = t - s.t_start_s;
+        out = out || (o.head == h && rel >= o.from_s && rel < o.to_s);
+      }
+      if (!out) events.push_back({wireTime(t), h});
+    }
+  }
+  for (long k = 0;; ++k) {
+    const double t = s.t_start_s + static_cast<double>(k) / s.gps_rate_hz;
+    if (t >= t_end) break;
+    events.push_back({wireTime(t), 3});
+  }
+  std::stable_sort(events.begin(), events.end(),
+                   [](const Event& x, const Event& y) { return x.t_s < y.t_s; });
+
+  std::mt19937_64 rng(s.seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::ofstream tm(out_dir + "/telemetry.bin", std::ios::binary | std::ios::trunc);
+  if (!tm) throw std::runtime_error("cannot write '" + out_dir + "/telemetry.bin'");
+  uint16_t seq[4] = {0, 0, 0, 0};
+  uint8_t buf[256];
+  for (const Event& e : events) {
+    const OrbitState o = orbitAt(s, e.t_s);
+    size_t n = 0;
+    if (e.kind < 3) {
+      Quat q = bodyAttitude(o) * headInstallationTrue(s, e.kind, o.u_rad);
+      if (s.noise_cross_arcsec > 0.0 || s.noise_roll_arcsec > 0.0) {
+        const Vec3 noise(gauss(rng) * s.noise_cross_arcsec, gauss(rng) * s.noise_cross_arcsec,
+                         gauss(rng) * s.noise_roll_arcsec);
+        q = q * rotationVector(noise * kArcsec);
+      }
+      q.normalize();
+      if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+      StarSample sample{};
+      sample.head = static_cast<Head>(e.kind);
+      sample.seq_count = seq[e.kind];
+      sample.t_s = e.t_s;
+      sample.q_j2000_from_sensor = math::toWire(q);
+      sample.status = star_status::kAttitudeValid | star_status::kTracking;
+      sample.stars_tracked = 12;
+      n = hal::encodeStarSample(sample, buf, sizeof buf);
+      ++sum.star_packets;
+    } else {
+      GpsFix fix{};
+      fix.seq_count = seq[3];
+      fix.t_s = e.t_s;
+      for (int i = 0; i < 3; ++i) {
+        fix.r_ecef_m[i] = o.r_ecef_m[i];
+        fix.v_ecef_m_s[i] = o.v_ecef_m_s[i];
+      }
+      fix.status = gps_status::kFixValid;
+      fix.sats_used = 9;
+      n = hal::encodeGpsFix(fix, buf, sizeof buf);
+      ++sum.gps_packets;
+    }
+    seq[e.kind] = static_cast<uint16_t>((seq[e.kind] + 1u) & 0x3FFFu);
+    if (n == 0) throw std::runtime_error("encoder refused a packet (value out of range?)");
+    tm.write(reinterpret_cast<const char*>(buf), static_cast<std::streamsize>(n));
+  }
+  if (!tm) throw std::runtime_error("write error on '" + out_dir + "/telemetry.bin'");
+
+  // Truth on the absolute cycle grid (epochs are multiples of the cycle period in GPS time).
+  std::FILE* f = std::fopen((out_dir + "/truth.csv").c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write '" + out_dir + "/truth.csv'");
+  std::fprintf(f, "t_gps_s,u_rad,body_qw,body_qx,body_qy,body_qz,cam_qw,cam_qx,cam_qy,cam_qz\n");
+  const double period = s.mission.cycle_period_s;
+  for (double k = std::ceil(s.t_start_s / period);; k += 1.0) {
+    const double t = k * period;
+    if (t >= t_end) break;
+    const OrbitState o = orbitAt(s, t);
+    const Quat qb = bodyAttitude(o);
+    Quat qc = (qb * cameraTrue(s, o.u_rad)).normalized();
+    if (qc.w() < 0.0) qc.coeffs() = -qc.coeffs();
+    std::fprintf(f, "%.6f,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, o.u_rad, qb.w(),
+                 qb.x(), qb.y(), qb.z(), qc.w(), qc.x(), qc.y(), qc.z());
+    ++sum.truth_rows;
+  }
+  std::fclose(f);
+
+  const CoefficientTable table = trueTable(s, 1);
+  uint8_t img[kMaxTableImageSize];
+  const size_t n = encodeTable(table, img, sizeof img);
+  if (n == 0) throw std::runtime_error("table encoder refused the true table");
+  std::ofstream tf(out_dir + "/table-true.bin", std::ios::binary | std::ios::trunc);
+  tf.write(reinterpret_cast<const char*>(img), static_cast<std::streamsize>(n));
+  if (!tf) throw std::runtime_error("cannot write '" + out_dir + "/table-true.bin'");
+  saveMission(out_dir + "/mission.json", s.mission);
+  return sum;
+}
+
+}  // namespace lfe::sim

@@ -1,0 +1,121 @@
+// lfe-sim: scenario writing, replay of recorded telemetry through the on-board code, comparison
+// against truth. `lfe-sim --help`, `lfe-sim <command> --help`.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/compare.hpp"
+#include "core/mission.hpp"
+#include "core/replay.hpp"
+#include "core/simple_scenario.hpp"
+
+namespace {
+
+int runSimple(const std::string& out_dir, double duration_s, double start_s, uint64_t seed,
+              double noise_cross, double noise_roll, const std::string& mission_path,
+              const std::vector<std::string>& outages) {
+  lfe::sim::SimpleScenario s = lfe::sim::defaultSimpleScenario();
+  for (const auto& o : outages) s.outages.push_back(lfe::sim::parseOutage(o));
+  s.duration_s = duration_s;
+  s.t_start_s = start_s;
+  s.seed = seed;
+  s.noise_cross_arcsec = noise_cross;
+  s.noise_roll_arcsec = noise_roll;
+  if (!mission_path.empty()) s.mission = lfe::sim::loadMission(mission_path);
+  const auto sum = lfe::sim::writeSimpleScenario(s, out_dir);
+  std::fprintf(stderr,
+               "simple: wrote %s/telemetry.bin (%llu star-sensor + %llu GPS packets, %.0f s), "
+               "truth.csv (%llu epochs), table-true.bin, mission.json\n",
+               out_dir.c_str(), static_cast<unsigned long long>(sum.star_packets),
+               static_cast<unsigned long long>(sum.gps_packets), duration_s,
+               static_cast<unsigned long long>(sum.truth_rows));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"lfe-sim: recorded telemetry with truth, and host replay through the on-board code"};
+  app.require_subcommand(1);
+
+  auto* simple = app.add_subcommand("simple", "write a small scenario with known truth "
+                                              "(circular orbit, nadir, sinusoidal LFE)");
+  std::string s_out;
+  double s_duration = 600.0, s_start = 1400000000.0, s_noise_cross = 0.0, s_noise_roll = 0.0;
+  uint64_t s_seed = 1;
+  std::string s_mission;
+  std::vector<std::string> s_outages;
+  simple->add_option("--out", s_out, "output directory (created if missing)")->required();
+  simple->add_option("--duration", s_duration, "seconds of telemetry")->check(CLI::PositiveNumber)->capture_default_str();
+  simple->add_option("--start", s_start, "start time [s GPS]")->check(CLI::PositiveNumber)->capture_default_str();
+  simple->add_option("--seed", s_seed, "noise seed")->capture_default_str();
+  simple->add_option("--noise-cross", s_noise_cross, "head noise about x and y, 1 sigma [arcsec]")->check(CLI::NonNegativeNumber)->capture_default_str();
+  simple->add_option("--noise-roll", s_noise_roll, "head noise about the boresight, 1 sigma [arcsec]")->check(CLI::NonNegativeNumber)->capture_default_str();
+  simple->add_option("--outage", s_outages, "head outage HEAD:FROM:TO [s after start], repeatable");
+  simple->add_option("--mission", s_mission, "mission configuration JSON (default: built in)")->check(CLI::ExistingFile);
+
+  auto* replay = app.add_subcommand("replay", "run recorded telemetry through the on-board "
+                                              "compensator; one CSV row per cycle");
+  lfe::sim::ReplayOptions ro;
+  std::string r_mission;
+  bool r_quiet = false;
+  replay->add_option("--telemetry", ro.telemetry_path, "recorded telemetry (packet stream)")->required()->check(CLI::ExistingFile);
+  replay->add_option("--table", ro.table_path, "coefficient table image (default: no correction)")->check(CLI::ExistingFile);
+  replay->add_option("--out", ro.out_csv, "output CSV")->required();
+  replay->add_option("--tm", ro.tm_path, "also write the TM packets (attitude, diagnostics) here");
+  replay->add_option("--mission", r_mission, "mission configuration JSON (default: built in)")->check(CLI::ExistingFile);
+  replay->add_flag("--hex", ro.hex, "doubles as IEEE-754 bit patterns (golden files)");
+  replay->add_flag("--quiet", r_quiet, "no progress on stderr");
+
+  auto* compare = app.add_subcommand("compare", "camera attitude error of a replay against truth");
+  std::string c_truth, c_replay;
+  bool c_json = false;
+  compare->add_option("--truth", c_truth, "truth.csv of the recording")->required()->check(CLI::ExistingFile);
+  compare->add_option("--replay", c_replay, "replay CSV (decimal)")->required()->check(CLI::ExistingFile);
+  compare->add_flag("--json", c_json, "print JSON instead of text");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (simple->parsed()) {
+      return runSimple(s_out, s_duration, s_start, s_seed, s_noise_cross, s_noise_roll, s_mission, s_outages);
+    }
+    if (replay->parsed()) {
+      if (!r_mission.empty()) ro.mission = lfe::sim::loadMission(r_mission);
+      if (!r_quiet) {
+        ro.progress = [](double f) {
+          std::fprintf(stderr, "\rreplay: %3.0f%%", 100.0 * f);
+          if (f >= 1.0) std::fputc('\n', stderr);
+        };
+      }
+      const auto sum = lfe::sim::runReplay(ro);
+      if (!r_quiet) std::fputc('\n', stderr);
+      std::cerr << lfe::sim::formatSummary(sum);
+      return 0;
+    }
+    if (compare->parsed()) {
+      const auto r = lfe::sim::compareToTruth(c_truth, c_replay);
+      const char* modes[8] = {"none", "A", "B", "AB", "C", "AC", "BC", "ABC"};
+      if (c_json) {
+        nlohmann::json j = {{"matched", r.matched}, {"valid", r.valid}, {"rms_arcsec", r.rms_arcsec},
+                            {"max_arcsec", r.max_arcsec}};
+        for (int m = 0; m < 8; ++m) {
+          if (r.rows_by_mode[m]) j["rms_by_mode_arcsec"][modes[m]] = r.rms_by_mode_arcsec[m];
+        }
+        std::cout << j.dump(2) << "\n";
+      } else {
+        std::printf("camera attitude error vs truth: %llu epochs (%llu valid), RMS %.6f arcsec, max %.6f arcsec\n",
+                    static_cast<unsigned long long>(r.matched), static_cast<unsigned long long>(r.valid),
+                    r.rms_arcsec, r.max_arcsec);
+      }
+      return 0;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lfe-sim: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

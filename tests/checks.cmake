@@ -1,0 +1,27 @@
+# Checks that are not CppUTest runners.
+
+# HEAP-001: zero allocations over 10,000 on-board cycles (counting malloc/free/new/delete).
+add_executable(heap_test ${CMAKE_CURRENT_SOURCE_DIR}/heap/heap_test.cpp)
+target_link_libraries(heap_test PRIVATE lfe_sim_core)
+add_test(NAME heap.zero_allocations COMMAND heap_test)
+
+# AUD-001: symbol audit of the Release on-board libraries.
+add_test(NAME audit.symbols
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/audit_symbols.sh ${CMAKE_ARCHIVE_OUTPUT_DIRECTORY})
+
+# GLD-001: golden replay, compared bit for bit (doubles as hex). A change of numeric behaviour
+# shows up here and is accepted only as a reviewed diff of tests/golden/replay.hex.csv
+# (regenerate with tests/golden/update.sh).
+add_test(NAME golden.replay
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/check.sh $<TARGET_FILE:lfe-sim>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/golden ${CMAKE_CURRENT_BINARY_DIR}/golden-out)
+
+# CLI-001: every tool answers --help; bad input gives a clear error and a non-zero exit.
+add_test(NAME cli.tools
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli-out)
+
+# AUD-002: the audit itself can fail.
+add_test(NAME audit.selftest
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/audit_selftest.sh ${CMAKE_CXX_COMPILER}
+                 ${CMAKE_CURRENT_BINARY_DIR}/audit-selftest)

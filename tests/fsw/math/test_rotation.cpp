@@ -1,0 +1,97 @@
+// Rotation helpers (docs/design/math.md, ROT-xxx). Expected values come from hand calculation or
+// from Eigen's AngleAxis with host libm, an implementation independent of ours.
+#include <cmath>
+#include <random>
+
+#include "math/rotation.hpp"
+
+// CppUTest last: its leak-detection macros redefine new for what follows.
+#include <CppUTest/TestHarness.h>
+
+using lfe::Mat3;
+using lfe::Quat;
+using lfe::Vec3;
+
+namespace {
+Mat3 rot(const Vec3& axis, double a) { return Eigen::AngleAxisd(a, axis).toRotationMatrix(); }
+Mat3 zxy(const double a[3]) {  // Rz(yaw) Rx(roll) Ry(pitch), from Eigen + libm
+  return rot(Vec3::UnitZ(), a[0]) * rot(Vec3::UnitX(), a[1]) * rot(Vec3::UnitY(), a[2]);
+}
+}  // namespace
+
+TEST_GROUP(Rotation){};
+
+// ROT-001: the wire order is scalar first; Eigen is reached only through toEigen/toWire.
+TEST(Rotation, WireOrderIsScalarFirst) {
+  // Hand: 90 deg about +z is (w, x, y, z) = (sqrt(1/2), 0, 0, sqrt(1/2)) and maps +x to +y.
+  const double h = std::sqrt(0.5);
+  const Quat q = lfe::math::toEigen(lfe::WireQuat{h, 0.0, 0.0, h});
+  const Vec3 v = q * Vec3::UnitX();
+  DOUBLES_EQUAL(0.0, v.x(), 1e-15);
+  DOUBLES_EQUAL(1.0, v.y(), 1e-15);
+  const lfe::WireQuat w = lfe::math::toWire(q);
+  DOUBLES_EQUAL(h, w.w, 0.0);
+  DOUBLES_EQUAL(h, w.z, 0.0);
+  DOUBLES_EQUAL(0.0, w.x, 0.0);
+}
+
+// ROT-002: datumRotation is Rz(yaw) Rx(roll) Ry(pitch), active, for small and large angles.
+TEST(Rotation, DatumRotationOrderMatchesEigen) {
+  std::mt19937_64 rng(42);
+  for (double scale : {1e-4, 5e-3, 0.017, 0.3, 1.2}) {
+    std::uniform_real_distribution<double> d(-scale, scale);
+    for (int i = 0; i < 200; ++i) {
+      const double a[3] = {d(rng), d(rng), d(rng)};
+      const Mat3 got = lfe::math::datumRotation(a).toRotationMatrix();
+      CHECK((got - zxy(a)).cwiseAbs().maxCoeff() < 2e-16 * 8);
+    }
+  }
+}
+
+// ROT-003: signs by hand: a small positive yaw turns +x towards +y; roll turns +y towards +z;
+// pitch turns +z towards +x (R ~ I + [(roll, pitch, yaw)]x).
+TEST(Rotation, SmallAngleSigns) {
+  const double e = 1e-6;
+  const double yaw[3] = {e, 0, 0}, roll[3] = {0, e, 0}, pitch[3] = {0, 0, e};
+  DOUBLES_EQUAL(e, (lfe::math::datumRotation(yaw) * Vec3::UnitX()).y(), 1e-18);
+  DOUBLES_EQUAL(e, (lfe::math::datumRotation(roll) * Vec3::UnitY()).z(), 1e-18);
+  DOUBLES_EQUAL(e, (lfe::math::datumRotation(pitch) * Vec3::UnitZ()).x(), 1e-18);
+}
+
+// ROT-004: datumAngles inverts datumRotation (ground extraction = board application).
+TEST(Rotation, AnglesRoundTrip) {
+  std::mt19937_64 rng(7);
+  for (double scale : {1e-5, 0.017, 0.5, 1.4}) {
+    std::uniform_real_distribution<double> d(-scale, scale);
+    for (int i = 0; i < 500; ++i) {
+      const double a[3] = {d(rng), d(rng), d(rng)};
+      double back[3];
+      lfe::math::datumAngles(zxy(a), back);
+      for (int k = 0; k < 3; ++k) DOUBLES_EQUAL(a[k], back[k], 4e-16 + 2e-16 * std::fabs(a[k]) * 4);
+    }
+  }
+}
+
+// ROT-005: applying a correction and re-applying its inverse rotation is the identity.
+TEST(Rotation, CorrectionComposition) {
+  const double a[3] = {3e-5, -7e-5, 1.1e-4};
+  const Quat q_j2000_from_src = Quat(Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()));
+  const Quat q_j2000_from_target = lfe::math::applyDatumCorrection(q_j2000_from_src, a);
+  const Quat back = q_j2000_from_target * lfe::math::datumRotation(a);  // * q_target_from_src
+  CHECK(lfe::math::angleBetween(back, q_j2000_from_src) < 1e-15);
+}
+
+// ROT-006: boresightOf is the third column of R(q); angleBetween against Eigen's angularDistance.
+TEST(Rotation, BoresightAndAngle) {
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> n(0, 1);
+  for (int i = 0; i < 200; ++i) {
+    const Quat q = Quat(n(rng), n(rng), n(rng), n(rng)).normalized();
+    const Vec3 b = lfe::math::boresightOf(q);
+    CHECK((b - q.toRotationMatrix().col(2)).norm() < 1e-15);
+    const Quat p = Quat(n(rng), n(rng), n(rng), n(rng)).normalized();
+    DOUBLES_EQUAL(q.angularDistance(p), lfe::math::angleBetween(q, p), 1e-12);
+  }
+  const double tiny[3] = {1e-9, 0, 0};
+  DOUBLES_EQUAL(1e-9, lfe::math::angleBetween(Quat::Identity(), lfe::math::datumRotation(tiny)), 1e-22);
+}

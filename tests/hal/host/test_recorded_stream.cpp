@@ -1,0 +1,127 @@
+// Host recorded-telemetry stream (docs/design/runner.md, RUN-004).
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "codec/packets.hpp"
+#include "host/recorded_stream.hpp"
+
+// CppUTest last: its leak-detection macros redefine new for what follows.
+#include <CppUTest/TestHarness.h>
+
+namespace {
+
+std::vector<uint8_t> star(int head, double t) {
+  lfe::StarSample s{static_cast<lfe::Head>(head), 0, t, lfe::WireQuat{1, 0, 0, 0},
+                    lfe::star_status::kAttitudeValid, 5};
+  std::vector<uint8_t> b(lfe::hal::kStarSampleBytes);
+  CHECK_EQUAL(b.size(), lfe::hal::encodeStarSample(s, b.data(), b.size()));
+  return b;
+}
+
+std::vector<uint8_t> gps(double t) {
+  lfe::GpsFix g{};
+  g.t_s = t;
+  g.r_ecef_m[0] = 6.9e6;
+  g.v_ecef_m_s[1] = 7.6e3;
+  g.status = lfe::gps_status::kFixValid;
+  std::vector<uint8_t> b(lfe::hal::kGpsFixBytes);
+  CHECK_EQUAL(b.size(), lfe::hal::encodeGpsFix(g, b.data(), b.size()));
+  return b;
+}
+
+std::string writeFile(const std::vector<std::vector<uint8_t>>& parts) {
+  char name[] = "/tmp/lfe-stream-XXXXXX";
+  const int fd = mkstemp(name);
+  CHECK(fd >= 0);
+  std::FILE* f = fdopen(fd, "wb");
+  for (const auto& p : parts) std::fwrite(p.data(), 1, p.size(), f);
+  std::fclose(f);
+  return name;
+}
+
+int drainStar(lfe::hal::host::RecordedStream& s) {
+  uint8_t buf[512];
+  size_t len = 0;
+  int n = 0;
+  while (s.popStar(buf, sizeof buf, len) == lfe::hal::PortStatus::Ok) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_GROUP(RecordedStream){};
+
+// RUN-004: packets are demultiplexed by APID and gated by the horizon.
+TEST(RecordedStream, DemuxAndHorizon) {
+  const std::string path = writeFile({star(0, 100.0), gps(100.0), star(1, 100.05), star(2, 100.2)});
+  lfe::hal::host::RecordedStream s;
+  std::string err;
+  CHECK(s.open(path, err));
+  double t0 = 0;
+  CHECK(s.firstTime(t0));
+  DOUBLES_EQUAL(100.0, t0, 1e-7);
+  s.setHorizon(100.1);
+  CHECK_EQUAL(2, drainStar(s));
+  uint8_t buf[512];
+  size_t len = 0;
+  CHECK(s.popGps(buf, sizeof buf, len) == lfe::hal::PortStatus::Ok);
+  CHECK_EQUAL(lfe::hal::kGpsFixBytes, len);
+  CHECK(s.popGps(buf, sizeof buf, len) == lfe::hal::PortStatus::Empty);
+  CHECK_FALSE(s.exhausted());
+  s.setHorizon(100.3);
+  CHECK_EQUAL(1, drainStar(s));
+  CHECK(s.exhausted());
+  CHECK_EQUAL(4u, s.stats().packets_read);
+  std::remove(path.c_str());
+}
+
+// RUN-004: bytes that cannot start a packet are skipped and counted; a cut last packet is
+// still delivered (the decoder then rejects it as truncated).
+TEST(RecordedStream, ResyncAndTruncatedTail) {
+  std::vector<uint8_t> junk = {0xE0, 0xFF, 0xE1};  // version bits != 0: cannot start a packet
+  std::vector<uint8_t> cut = star(0, 101.0);
+  cut.resize(20);
+  const std::string path = writeFile({star(0, 100.0), junk, star(0, 100.1), cut});
+  lfe::hal::host::RecordedStream s;
+  std::string err;
+  CHECK(s.open(path, err));
+  s.setHorizon(1e9);
+  uint8_t buf[512];
+  size_t len = 0;
+  int n = 0;
+  lfe::StarSample out{};
+  int truncated = 0;
+  while (s.popStar(buf, sizeof buf, len) == lfe::hal::PortStatus::Ok) {
+    ++n;
+    truncated += lfe::hal::decodeStarSample(buf, len, out) == lfe::Reject::Truncated;
+  }
+  CHECK_EQUAL(3, n);
+  CHECK_EQUAL(1, truncated);
+  CHECK_EQUAL(3u, s.stats().bytes_skipped);
+  CHECK_EQUAL(1u, s.stats().truncated_tail);
+  CHECK(s.exhausted());
+  std::remove(path.c_str());
+}
+
+// RUN-004: a time tag far beyond the horizon (corrupt or wrong) is not held back for ever.
+TEST(RecordedStream, FarFutureDeliveredInOrder) {
+  const std::string path = writeFile({star(0, 100.0), star(0, 5e8), star(0, 100.2)});
+  lfe::hal::host::RecordedStream s;
+  std::string err;
+  CHECK(s.open(path, err));
+  s.setHorizon(100.0);
+  CHECK_EQUAL(2, drainStar(s));  // the far-future packet is delivered in arrival order
+  s.setHorizon(100.3);
+  CHECK_EQUAL(1, drainStar(s));
+  std::remove(path.c_str());
+}
+
+TEST(RecordedStream, MissingFileIsAnError) {
+  lfe::hal::host::RecordedStream s;
+  std::string err;
+  CHECK_FALSE(s.open("/nonexistent/x.bin", err));
+  CHECK(err.find("/nonexistent/x.bin") != std::string::npos);
+}

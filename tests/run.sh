@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Runs every test through CTest and prints each CppUTest runner's summary line.
+set -uo pipefail
+build_dir=${1:-build/host}
+log="$build_dir/ctest.log"
+ctest --test-dir "$build_dir" --output-on-failure -V >"$log" 2>&1
+rc=$?
+echo "== CppUTest runners =="
+awk '
+  /^[0-9]+: Test command: / { split($4, p, "/"); name[$1] = p[length(p)] }
+  /^[0-9]+: (OK \(|Errors \()/ { id = $1; sub(/^[0-9]+: /, ""); printf "  %-22s %s\n", name[id], $0 }
+' "$log"
+echo "== CTest =="
+grep -E '^(The following tests FAILED|[[:space:]]+[0-9]+ - |[0-9]+% tests passed|Total Test time)' "$log"
+if [ $rc -ne 0 ]; then
+  echo "make test: FAILED (full log: $log)"
+  grep -E '(FAILED|Failure in|error:)' "$log" | head -40
+fi
+exit $rc
