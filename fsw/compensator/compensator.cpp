@@ -148,7 +148,7 @@ Reject Compensator::ingestStar(const StarSample& sample) {
     reason = Reject::WrongApid;
   } else if ((sample.status & star_status::kAttitudeValid) == 0u) {
     reason = Reject::SensorInvalid;
-  } else if (heads_[h].n > 0 && !(sample.t_s > heads_[h].s[heads_[h].n - 1].t_s)) {
+  } else if (heads_[h].n > 0u && !(sample.t_s > heads_[h].newest().t_s)) {
     reason = Reject::OutOfOrder;
   } else if (have_epoch_ && sample.t_s < last_epoch_s_ - config_.max_sample_age_s) {
     reason = Reject::Stale;
@@ -156,15 +156,15 @@ Reject Compensator::ingestStar(const StarSample& sample) {
     reason = Reject::OutOfRange;
   }
   if (reason == Reject::None) {
+    // Stored as received: alignment normalises what it hands on (nlerp or an exact hit).
     HeadHistory& hist = heads_[h];
-    if (hist.n == kHistory) {
-      for (int i = 1; i < kHistory; ++i) {
-        hist.s[i - 1] = hist.s[i];
-      }
+    if (hist.n == static_cast<unsigned>(kHistory)) {
+      hist.first = (hist.first + 1u) & (kHistory - 1u);  // drop the oldest
       --hist.n;
     }
-    hist.s[hist.n].t_s = sample.t_s;
-    hist.s[hist.n].q_j2000_from_sensor = math::toEigen(sample.q_j2000_from_sensor).normalized();
+    HeadSample& slot = hist.s[(hist.first + hist.n) & (kHistory - 1u)];
+    slot.t_s = sample.t_s;
+    slot.q_j2000_from_sensor = math::toEigen(sample.q_j2000_from_sensor);
     ++hist.n;
   }
   countRejected(source, reason);
@@ -199,20 +199,20 @@ Reject Compensator::ingestGps(const GpsFix& fix) {
 bool Compensator::alignHead(int head, double t_s, Quat& q_out, bool& extrapolated) const {
   const HeadHistory& hist = heads_[head];
   extrapolated = false;
-  int i = 0;
-  while (i < hist.n && hist.s[i].t_s < t_s) {
+  unsigned i = 0u;
+  while (i < hist.n && hist.at(i).t_s < t_s) {
     ++i;
   }
   if (i < hist.n) {
-    if (hist.s[i].t_s == t_s) {
-      q_out = hist.s[i].q_j2000_from_sensor;
+    if (hist.at(i).t_s == t_s) {
+      q_out = hist.at(i).q_j2000_from_sensor.normalized();
       return true;
     }
-    if (i == 0) {
+    if (i == 0u) {
       return false;  // every sample is after the epoch: no backward extrapolation
     }
-    const HeadSample& s0 = hist.s[i - 1];
-    const HeadSample& s1 = hist.s[i];
+    const HeadSample& s0 = hist.at(i - 1u);
+    const HeadSample& s1 = hist.at(i);
     const double gap = s1.t_s - s0.t_s;
     if (gap > config_.max_interpolation_gap_s) {
       return false;
@@ -221,11 +221,11 @@ bool Compensator::alignHead(int head, double t_s, Quat& q_out, bool& extrapolate
     return true;
   }
   // Every sample is before the epoch: bounded linear extrapolation from the newest two.
-  if (hist.n < 2 || t_s - hist.s[hist.n - 1].t_s > config_.max_extrapolation_s) {
+  if (hist.n < 2u || t_s - hist.newest().t_s > config_.max_extrapolation_s) {
     return false;
   }
-  const HeadSample& s0 = hist.s[hist.n - 2];
-  const HeadSample& s1 = hist.s[hist.n - 1];
+  const HeadSample& s0 = hist.at(hist.n - 2u);
+  const HeadSample& s1 = hist.newest();
   const double gap = s1.t_s - s0.t_s;
   if (gap > config_.max_interpolation_gap_s) {
     return false;
@@ -261,15 +261,21 @@ struct ModelContext {
 };
 
 // TEMP until model/ has it: evaluate a set in its wire unit (arcsec), convert the three angles.
+// The three axes share each harmonic's loads (one pass over n).
 void evaluateSet(const DatumSet& set, const Harmonics& h, double angles_rad[3]) {
-  for (int a = 0; a < kAxisCount; ++a) {
-    const AxisCoefficients& c = set.axis[a];
-    double v = c.a0_arcsec;
-    for (int n = 0; n < h.m; ++n) {
-      v += c.a_arcsec[n] * h.cos_nu[n] + c.b_arcsec[n] * h.sin_nu[n];
-    }
-    angles_rad[a] = v * kArcsecToRad;
+  const AxisCoefficients& yaw = set.axis[0];
+  const AxisCoefficients& roll = set.axis[1];
+  const AxisCoefficients& pitch = set.axis[2];
+  double v0 = yaw.a0_arcsec, v1 = roll.a0_arcsec, v2 = pitch.a0_arcsec;
+  for (int n = 0; n < h.m; ++n) {
+    const double c = h.cos_nu[n], s = h.sin_nu[n];
+    v0 += yaw.a_arcsec[n] * c + yaw.b_arcsec[n] * s;
+    v1 += roll.a_arcsec[n] * c + roll.b_arcsec[n] * s;
+    v2 += pitch.a_arcsec[n] * c + pitch.b_arcsec[n] * s;
   }
+  angles_rad[0] = v0 * kArcsecToRad;
+  angles_rad[1] = v1 * kArcsecToRad;
+  angles_rad[2] = v2 * kArcsecToRad;
 }
 
 // Angles [rad] of a present set, or false (set absent: mode uncalibrated).

@@ -83,12 +83,17 @@ class Compensator {
 
   struct HeadSample {
     double t_s;
-    Quat q_j2000_from_sensor;  // normalised
+    Quat q_j2000_from_sensor;  // as received (the decoder bounds | |q| - 1 | by 1e-6)
   };
+  // Ring of the newest samples: sample i (0 = oldest) is s[(first + i) & (kHistory - 1)].
   struct HeadHistory {
-    HeadSample s[kHistory];  // oldest first
-    int n;
+    HeadSample s[kHistory];
+    unsigned first;
+    unsigned n;
+    const HeadSample& at(unsigned i) const { return s[(first + i) & (kHistory - 1u)]; }
+    const HeadSample& newest() const { return at(n - 1u); }
   };
+  static_assert((kHistory & (kHistory - 1)) == 0, "ring size must be a power of two");
 
   bool alignHead(int head, double t_s, Quat& q_out, bool& extrapolated) const;
   bool phaseAt(double t_s, double& u_rad, uint16_t& flags) const;
