@@ -12,9 +12,12 @@
 namespace lfe {
 
 // Constant geometry of one pair, derived once from the nominal installations.
+// The pair basis is u ~ b1 + b2, v ~ b1 - b2, w = u x v (orthonormal for unit b1, b2).
 struct PairGeometry {
-  Mat3 basis_body_T;        // transpose of [u v w] in body: u ~ b1 + b2, v ~ b1 - b2, w = u x v
-  double nominal_angle_rad; // nominal inter-boresight angle
+  Quat q_basis_from_body;    // conj of the nominal basis [u v w] in body
+  double sum_norm;           // |b1 + b2| of the nominal boresights
+  double diff_norm;          // |b1 - b2| of the nominal boresights
+  double nominal_angle_rad;  // nominal inter-boresight angle = 2 atan2(diff_norm, sum_norm)
 };
 
 // Heads of each pair, in pair order AB, AC, BC.
@@ -32,7 +35,7 @@ inline Quat singleHeadAttitude(const Quat& q_j2000_from_sensor, const Quat& q_bo
 
 struct PairAttitude {
   Quat q_j2000_from_pair;  // the pair's virtual body frame in J2000
-  double angle_rad;        // measured inter-boresight angle
+  double deviation_rad;    // measured inter-boresight angle minus the nominal one
 };
 
 // Dual-boresight attitude from the two heads' boresights in J2000 (unit vectors). Symmetric in the

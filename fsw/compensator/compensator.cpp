@@ -9,8 +9,8 @@
 namespace lfe {
 namespace {
 
-constexpr double kArcsecToRad = 4.84813681109535993589914102357947975956e-6;  // pi / 648000
 constexpr double kQuatConfigTolerance = 1e-9;
+constexpr double kNoLimit_s = 1e300;  // time-tag limits before the first epoch
 
 inline bool bit(unsigned mask, int i) { return ((mask >> i) & 1u) != 0u; }
 
@@ -60,7 +60,7 @@ CompensatorConfig defaultCompensatorConfig() {
   c.max_future_s = 2.0;              // a wrong (future) time tag must not block the head
   c.gps_max_age_s = 60.0;            // u propagated at the orbit rate: ~1e-6 rad drift per minute
   c.gps_fresh_s = 1.5;
-  c.iba_alarm_rad = 120.0 * kArcsecToRad;
+  c.iba_alarm_rad = 120.0 * kRadPerArcsec;
   return c;
 }
 
@@ -76,6 +76,8 @@ Compensator::Compensator()
       gps_u_rate_rad_s_(0.0),
       have_epoch_(false),
       last_epoch_s_(0.0),
+      stale_before_s_(-kNoLimit_s),
+      future_after_s_(kNoLimit_s),
       counters_() {
   for (int h = 0; h < kHeadCount; ++h) {
     q_body_from_sensor_[h] = Quat::Identity();
@@ -141,34 +143,37 @@ void Compensator::countRejected(Source source, Reject reason) {
 }
 
 Reject Compensator::ingestStar(const StarSample& sample) {
-  const int h = static_cast<int>(sample.head);
-  const Source source = h < kHeadCount ? sourceOf(sample.head) : Source::Unknown;
+  const unsigned h = static_cast<unsigned>(sample.head);
+  if (h >= static_cast<unsigned>(kHeadCount)) {
+    countRejected(Source::Unknown, Reject::WrongApid);
+    return Reject::WrongApid;
+  }
+  HeadHistory& hist = heads_[h];
   Reject reason = Reject::None;
-  if (h >= kHeadCount) {
-    reason = Reject::WrongApid;
-  } else if ((sample.status & star_status::kAttitudeValid) == 0u) {
+  if ((sample.status & star_status::kAttitudeValid) == 0u) {
     reason = Reject::SensorInvalid;
-  } else if (heads_[h].n > 0u && !(sample.t_s > heads_[h].newest().t_s)) {
+  } else if (hist.n > 0u && !(sample.t_s > hist.newest().t_s)) {
     reason = Reject::OutOfOrder;
-  } else if (have_epoch_ && sample.t_s < last_epoch_s_ - config_.max_sample_age_s) {
+  } else if (sample.t_s < stale_before_s_) {
     reason = Reject::Stale;
-  } else if (have_epoch_ && sample.t_s > last_epoch_s_ + config_.max_future_s) {
+  } else if (sample.t_s > future_after_s_) {
     reason = Reject::OutOfRange;
   }
-  if (reason == Reject::None) {
-    // Stored as received: alignment normalises what it hands on (nlerp or an exact hit).
-    HeadHistory& hist = heads_[h];
-    if (hist.n == static_cast<unsigned>(kHistory)) {
-      hist.first = (hist.first + 1u) & (kHistory - 1u);  // drop the oldest
-      --hist.n;
-    }
-    HeadSample& slot = hist.s[(hist.first + hist.n) & (kHistory - 1u)];
-    slot.t_s = sample.t_s;
-    slot.q_j2000_from_sensor = math::toEigen(sample.q_j2000_from_sensor);
-    ++hist.n;
+  if (reason != Reject::None) {
+    ++counters_.rejected[h][static_cast<unsigned>(reason)];
+    return reason;
   }
-  countRejected(source, reason);
-  return reason;
+  // Stored as received: alignment normalises what it hands on (nlerp or an exact hit).
+  if (hist.n == static_cast<unsigned>(kHistory)) {
+    hist.first = (hist.first + 1u) & (kHistory - 1u);  // drop the oldest
+    --hist.n;
+  }
+  HeadSample& slot = hist.s[(hist.first + hist.n) & (kHistory - 1u)];
+  slot.t_s = sample.t_s;
+  slot.q_j2000_from_sensor = math::toEigen(sample.q_j2000_from_sensor);
+  ++hist.n;
+  ++counters_.accepted[h];
+  return Reject::None;
 }
 
 Reject Compensator::ingestGps(const GpsFix& fix) {
@@ -254,45 +259,28 @@ bool Compensator::phaseAt(double t_s, double& u_rad, uint16_t& flags) const {
 
 namespace {
 
-// The per-cycle view of the table: whether it applies, and the shared harmonics of this cycle.
-struct ModelContext {
-  const CoefficientTable* table;  // null: no correction this cycle
-  Harmonics harmonics;
-};
-
-// TEMP until model/ has it: evaluate a set in its wire unit (arcsec), convert the three angles.
-// The three axes share each harmonic's loads (one pass over n).
-void evaluateSet(const DatumSet& set, const Harmonics& h, double angles_rad[3]) {
-  const AxisCoefficients& yaw = set.axis[0];
-  const AxisCoefficients& roll = set.axis[1];
-  const AxisCoefficients& pitch = set.axis[2];
-  double v0 = yaw.a0_arcsec, v1 = roll.a0_arcsec, v2 = pitch.a0_arcsec;
-  for (int n = 0; n < h.m; ++n) {
-    const double c = h.cos_nu[n], s = h.sin_nu[n];
-    v0 += yaw.a_arcsec[n] * c + yaw.b_arcsec[n] * s;
-    v1 += roll.a_arcsec[n] * c + roll.b_arcsec[n] * s;
-    v2 += pitch.a_arcsec[n] * c + pitch.b_arcsec[n] * s;
-  }
-  angles_rad[0] = v0 * kArcsecToRad;
-  angles_rad[1] = v1 * kArcsecToRad;
-  angles_rad[2] = v2 * kArcsecToRad;
-}
-
-// Angles [rad] of a present set, or false (set absent: mode uncalibrated).
-bool setAngles(const ModelContext& ctx, SetId id, double angles_rad[3]) {
-  const unsigned idx = static_cast<unsigned>(id);
-  if (ctx.table == nullptr || !bit(ctx.table->set_mask, static_cast<int>(idx))) {
-    return false;
-  }
-  evaluateSet(ctx.table->sets[idx], ctx.harmonics, angles_rad);
-  return true;
-}
-
 void copy3(const double in[3], double out[3]) {
   out[0] = in[0];
   out[1] = in[1];
   out[2] = in[2];
 }
+
+// The datum sets a cycle applies, gathered so that one pass over the harmonics evaluates them all.
+struct CycleSets {
+  const DatumSet* set[kMaxSetsPerCycle];
+  int count;
+  double angles_rad[kMaxSetsPerCycle][kAxisCount];
+
+  // Index of set id in this cycle's list, or -1 when the table lacks it.
+  int add(const CoefficientTable& table, SetId id) {
+    const unsigned i = static_cast<unsigned>(id);
+    if (!bit(table.set_mask, static_cast<int>(i)) || count >= kMaxSetsPerCycle) {
+      return -1;
+    }
+    set[count] = &table.sets[i];
+    return count++;
+  }
+};
 
 }  // namespace
 
@@ -326,107 +314,113 @@ void Compensator::step(double t_s, CycleOutput& out) {
     if (bit(mask, h1) && bit(mask, h2) &&
         pairAttitude(bore_j2000[h1], bore_j2000[h2], pair_geometry_[p], pair[p])) {
       pair_mask |= 1u << p;
-      out.iba_deviation_rad[p] = pair[p].angle_rad - pair_geometry_[p].nominal_angle_rad;
-      if (std::fabs(out.iba_deviation_rad[p]) > config_.iba_alarm_rad) {
+      out.iba_deviation_rad[p] = pair[p].deviation_rad;
+      if (std::fabs(pair[p].deviation_rad) > config_.iba_alarm_rad) {
         flags |= out_flags::kIbaAlarm;
       }
     }
   }
   out.iba_valid_mask = static_cast<uint8_t>(pair_mask);
 
-  // 3. Table and phase: one sin/cos for every model of this cycle.
-  ModelContext ctx;
-  ctx.table = nullptr;
+  // 3. Mode: three heads fuse the pairs; two heads use their pair; one head (or a degenerate
+  //    pair) the lowest available head alone.
+  const int heads = headCount(mask);
+  unsigned used = 0u;
+  if (heads >= 2 && pair_mask != 0u) {
+    used = mask;
+  } else if (heads >= 1) {
+    used = mask & (~mask + 1u);  // lowest set bit
+  }
+  const int used_heads = headCount(used);
+  out.mode = static_cast<Mode>(used);
+
+  // 4. Table and phase. The table applies when installed, inside its window and with a phase.
   double u_rad = 0.0;
   const bool phase_ok = phaseAt(t_s, u_rad, flags);
+  out.phase_rad = phase_ok ? u_rad : 0.0;
+  const CoefficientTable* table = nullptr;
   if (!has_table_) {
     flags |= out_flags::kNoTable;
   } else if (t_s < static_cast<double>(table_.valid_from_gps_s) ||
              !(t_s < static_cast<double>(table_.valid_until_gps_s))) {
     flags |= out_flags::kTableOutOfWindow;
   } else if (phase_ok) {
-    ctx.table = &table_;
-    computeHarmonics(u_rad, table_.harmonics, ctx.harmonics);
+    table = &table_;
     out.table_id = table_.table_id;
   }
-  out.phase_rad = phase_ok ? u_rad : 0.0;
   const int ref = has_table_ ? static_cast<int>(table_.reference) : static_cast<int>(Pair::BC);
 
-  // 4. Mode and the attitude of the reference datum.
-  Quat q_j2000_from_ref = Quat::Identity();
+  // 5. The sets this cycle needs, evaluated in one pass over one set of harmonics.
+  CycleSets sets;
+  sets.count = 0;
+  int pair_idx[kPairCount] = {-1, -1, -1};
+  int mode_idx = -1;  // the two-head pair's, single head's or ABC residual set
+  int ext_idx = -1;
   bool calibrated = true;
-  double angles[3] = {0.0, 0.0, 0.0};
-  const int heads = headCount(mask);
-  unsigned used = 0u;
-  if (heads == 3 && pair_mask != 0u) {
+  if (table != nullptr && used != 0u) {
+    if (used_heads == 3) {
+      for (int p = 0; p < kPairCount; ++p) {
+        if (bit(pair_mask, p) && p != ref) {
+          pair_idx[p] = sets.add(*table, pairSet(p));
+          calibrated = calibrated && pair_idx[p] >= 0;
+        }
+      }
+      mode_idx = sets.add(*table, SetId::ABC);  // optional residual of the fused datum
+    } else if (used_heads == 2) {
+      const int p = pairOf(used);
+      if (p != ref) {
+        mode_idx = sets.add(*table, pairSet(p));
+        calibrated = mode_idx >= 0;
+      }
+    } else {
+      mode_idx = sets.add(*table, headSet(headOf(used)));
+      calibrated = mode_idx >= 0;
+    }
+    ext_idx = sets.add(*table, SetId::Ext);
+    Harmonics harmonics;
+    computeHarmonics(u_rad, table->harmonics, harmonics);
+    evaluateSets(sets.set, sets.count, harmonics, sets.angles_rad);
+  }
+
+  // 6. Internal datum: this mode's datum onto the reference datum.
+  Quat q_j2000_from_ref = Quat::Identity();
+  if (used_heads == 3) {
     Quat corrected[kPairCount];
     int n = 0;
     for (int p = 0; p < kPairCount; ++p) {
-      if (!bit(pair_mask, p)) {
-        continue;
+      if (bit(pair_mask, p)) {
+        corrected[n++] = pair_idx[p] >= 0
+                             ? math::applyDatumCorrection(pair[p].q_j2000_from_pair, sets.angles_rad[pair_idx[p]])
+                             : pair[p].q_j2000_from_pair;
       }
-      corrected[n] = pair[p].q_j2000_from_pair;
-      if (p != ref) {
-        if (setAngles(ctx, pairSet(p), angles)) {
-          corrected[n] = math::applyDatumCorrection(corrected[n], angles);
-        } else {
-          calibrated = false;
-        }
-      }
-      ++n;
     }
     q_j2000_from_ref = fuseAttitudes(corrected, n);
-    if (setAngles(ctx, SetId::ABC, angles)) {  // optional residual of the fused datum
-      q_j2000_from_ref = math::applyDatumCorrection(q_j2000_from_ref, angles);
-      copy3(angles, out.internal_correction_rad);
-    }
-    used = mask;
-  } else if (heads == 2 && pair_mask != 0u) {
-    const int p = pairOf(mask);
-    q_j2000_from_ref = pair[p].q_j2000_from_pair;
-    if (p != ref) {
-      if (setAngles(ctx, pairSet(p), angles)) {
-        q_j2000_from_ref = math::applyDatumCorrection(q_j2000_from_ref, angles);
-        copy3(angles, out.internal_correction_rad);
-      } else {
-        calibrated = false;
-      }
-    }
-    used = mask;
-  } else if (heads >= 1) {
-    // One head, or a degenerate pair: the lowest available head alone.
-    const int h = headOf(mask & (~mask + 1u));
+  } else if (used_heads == 2) {
+    q_j2000_from_ref = pair[pairOf(used)].q_j2000_from_pair;
+  } else if (used_heads == 1) {
+    const int h = headOf(used);
     q_j2000_from_ref = singleHeadAttitude(q_sensor[h], q_body_from_sensor_[h]);
-    if (setAngles(ctx, headSet(h), angles)) {
-      q_j2000_from_ref = math::applyDatumCorrection(q_j2000_from_ref, angles);
-      copy3(angles, out.internal_correction_rad);
-    } else {
-      calibrated = false;
-    }
-    used = 1u << h;
   }
-  out.mode = static_cast<Mode>(used);
+  if (mode_idx >= 0) {
+    q_j2000_from_ref = math::applyDatumCorrection(q_j2000_from_ref, sets.angles_rad[mode_idx]);
+    copy3(sets.angles_rad[mode_idx], out.internal_correction_rad);
+  }
 
-  // 5. External datum: reference -> camera.
+  // 7. External datum: reference -> camera; then flags.
   Quat q_j2000_from_cam = q_j2000_from_ref;
   if (used != 0u) {
     flags |= out_flags::kAttitudeValid;
-    if (ctx.table != nullptr) {
-      if (calibrated) {
-        flags |= out_flags::kInternalCorrected;
-      } else {
-        flags |= out_flags::kModeUncalibrated;
-      }
-      if (setAngles(ctx, SetId::Ext, angles)) {
-        q_j2000_from_cam = math::applyDatumCorrection(q_j2000_from_ref, angles);
-        copy3(angles, out.external_correction_rad);
-        flags |= out_flags::kExternalCorrected;
-        if (!(wrapTwoPi(u_rad - table_.ext_cover_start_rad) < table_.ext_cover_length_rad)) {
-          flags |= out_flags::kExternalOutOfCoverage;
-        }
+    if (table != nullptr) {
+      flags |= calibrated ? out_flags::kInternalCorrected : out_flags::kModeUncalibrated;
+    }
+    if (ext_idx >= 0) {
+      q_j2000_from_cam = math::applyDatumCorrection(q_j2000_from_ref, sets.angles_rad[ext_idx]);
+      copy3(sets.angles_rad[ext_idx], out.external_correction_rad);
+      flags |= out_flags::kExternalCorrected;
+      if (!(wrapTwoPi(u_rad - table_.ext_cover_start_rad) < table_.ext_cover_length_rad)) {
+        flags |= out_flags::kExternalOutOfCoverage;
       }
     }
-    const int used_heads = headCount(used);
     if (used_heads < 3) {
       flags |= out_flags::kDegraded;
     }
@@ -442,6 +436,8 @@ void Compensator::step(double t_s, CycleOutput& out) {
 
   have_epoch_ = true;
   last_epoch_s_ = t_s;
+  stale_before_s_ = t_s - config_.max_sample_age_s;
+  future_after_s_ = t_s + config_.max_future_s;
   ++counters_.cycles;
   ++counters_.cycles_by_mode[used & 7u];
 }

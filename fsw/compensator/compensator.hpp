@@ -114,6 +114,8 @@ class Compensator {
 
   bool have_epoch_;
   double last_epoch_s_;
+  double stale_before_s_;   // samples older than this are Stale (last epoch - max_sample_age_s)
+  double future_after_s_;   // samples newer than this are OutOfRange (last epoch + max_future_s)
 
   CompensatorCounters counters_;
 };

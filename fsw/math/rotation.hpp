@@ -12,6 +12,7 @@
 
 #include "common/eigen.hpp"
 #include "common/types.hpp"
+#include "math/trig.hpp"
 
 namespace lfe::math {
 
@@ -21,7 +22,17 @@ inline WireQuat toWire(const Quat& q) { return WireQuat{q.w(), q.x(), q.y(), q.z
 
 // q_target_from_source for datum angles [yaw, roll, pitch] in rad. |angle| <= 1 deg is the
 // table's bound; beyond 0.04 rad the general sin/cos kernel is used (still exact).
-Quat datumRotation(const double angles_rad[3]);
+// Inline: three of these run every cycle.
+inline Quat datumRotation(const double angles_rad[3]) {
+  double sz, cz, sx, cx, sy, cy;  // half-angle sines and cosines
+  sinCosSmall(0.5 * angles_rad[0], sz, cz);  // yaw about z
+  sinCosSmall(0.5 * angles_rad[1], sx, cx);  // roll about x
+  sinCosSmall(0.5 * angles_rad[2], sy, cy);  // pitch about y
+  // p = qz(yaw) * qx(roll), written out (each factor has two non-zero components).
+  const double pw = cz * cx, px = cz * sx, py = sz * sx, pz = cx * sz;
+  // q = p * qy(pitch).
+  return Quat(pw * cy - py * sy, px * cy - pz * sy, pw * sy + py * cy, pz * cy + px * sy);
+}
 
 // Inverse of datumRotation for R_target_from_source (any angle; pitch/yaw via atan2, roll via
 // atan2(R21, sqrt(R01^2 + R11^2)) so that |roll| <= pi/2). Ground code uses this to form the
@@ -29,7 +40,9 @@ Quat datumRotation(const double angles_rad[3]);
 void datumAngles(const Mat3& R_target_from_source, double angles_rad[3]);
 
 // q_j2000_from_target = q_j2000_from_source * conj(q_target_from_source(angles)).
-Quat applyDatumCorrection(const Quat& q_j2000_from_source, const double angles_rad[3]);
+inline Quat applyDatumCorrection(const Quat& q_j2000_from_source, const double angles_rad[3]) {
+  return q_j2000_from_source * datumRotation(angles_rad).conjugate();
+}
 
 // Boresight (+Z of the sensor frame) expressed in the frame q maps into: the third column of R(q).
 // q must be unit.

@@ -49,13 +49,6 @@ constexpr double kC5 = -1.1358536026755231e-11;
 
 // ---- Small-angle kernel (|x| <= 0.02): plain Taylor terms ---------------------------------------
 // Truncation: sin after x^7, relative x^8/9! < 7e-20; cos after x^8, x^10/10! < 3e-24.
-constexpr double kTaylor3 = -1.0 / 6.0;
-constexpr double kTaylor5 = 1.0 / 120.0;
-constexpr double kTaylor7 = -1.0 / 5040.0;
-constexpr double kTaylor2 = -0.5;
-constexpr double kTaylor4 = 1.0 / 24.0;
-constexpr double kTaylor6 = -1.0 / 720.0;
-constexpr double kTaylor8 = 1.0 / 40320.0;
 
 // ---- atan ---------------------------------------------------------------------------------------
 // atan d = d + d^3 A(z), |d| <= 0.0938, z = d^2; relative error of the fit 2^-63.0.
@@ -194,17 +187,6 @@ double cosine(double x_rad) {
   double c = 0.0;
   sinCos(x_rad, s, c);
   return c;
-}
-
-void sinCosSmall(double x_rad, double& s, double& c) {
-  const double ax = std::fabs(x_rad);
-  if (!(ax <= kSmallAngleMax_rad && ax >= kTinyArg_rad)) {  // NaN, tiny and large go here
-    sinCos(x_rad, s, c);
-    return;
-  }
-  const double z = x_rad * x_rad;
-  s = x_rad + x_rad * (z * (kTaylor3 + z * (kTaylor5 + z * kTaylor7)));
-  c = 1.0 + z * (kTaylor2 + z * (kTaylor4 + z * (kTaylor6 + z * kTaylor8)));
 }
 
 double arcTan2(double y, double x) {

@@ -26,11 +26,42 @@ double cosine(double x_rad);
 
 // s = sin(x), c = cos(x) for |x| <= kSmallAngleMax_rad by a short Taylor kernel (no argument
 // reduction); any other x (including NaN) falls back to sinCos, so the result is always defined.
-void sinCosSmall(double x_rad, double& s, double& c);
+// Inline: it runs for every datum angle of every cycle. For |x| < 2^-26 the result is (x, 1),
+// exactly as sinCos gives (signed zero included).
+inline void sinCosSmall(double x_rad, double& s, double& c) {
+  const double ax = x_rad < 0.0 ? -x_rad : x_rad;
+  if (!(ax <= kSmallAngleMax_rad)) {  // large, or NaN
+    sinCos(x_rad, s, c);
+    return;
+  }
+  if (ax < 1.4901161193847656e-08) {  // 2^-26: the terms vanish; keeps sin(-0) = -0 as sinCos does
+    s = x_rad;
+    c = 1.0;
+    return;
+  }
+  // Taylor terms to x^7 / x^8: the first omitted term is below 2e-17 relative at 0.02 rad.
+  const double z = x_rad * x_rad;
+  s = x_rad + x_rad * (z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0))));
+  c = 1.0 + z * (-0.5 + z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0))));
+}
 
 // atan2(y, x) in [-pi, pi], quadrants as C99 Annex F. Exceptions: (+-0, +-0) returns y (a signed
 // zero: the direction is undefined, 0 is the value callers expect); NaN in gives NaN out.
 double arcTan2(double y, double x);
+
+// atan(t) for |t| <= kSmallAtanMax by its odd Taylor polynomial to t^9 (first omitted term below
+// 1e-21 relative); any other t falls back to arcTan2(t, 1). Used where the result is a small
+// difference of angles (the inter-boresight monitor), which is also better conditioned than
+// subtracting two large angles.
+constexpr double kSmallAtanMax = 0.01;
+inline double arcTanSmall(double t) {
+  const double at = t < 0.0 ? -t : t;
+  if (!(at <= kSmallAtanMax)) {
+    return arcTan2(t, 1.0);
+  }
+  const double z = t * t;
+  return t + t * (z * (-1.0 / 3.0 + z * (1.0 / 5.0 + z * (-1.0 / 7.0 + z * (1.0 / 9.0)))));
+}
 
 namespace detail {
 // atan(j/8), j = 0..8, as hi + lo (hi = double nearest, lo = remainder). Values from mpmath at

@@ -49,38 +49,56 @@ void computeHarmonics(double u_rad, int m, Harmonics& h) {
   }
 }
 
-void loadModel(const DatumSet& set, int m, FourierModel& out) {
-  out.m = clampHarmonics(m);
-  for (int axis = 0; axis < kAxisCount; ++axis) {
-    const AxisCoefficients& in = set.axis[axis];
-    out.a0_rad[axis] = in.a0_arcsec * kRadPerArcsec;
-    for (int n = 0; n < kMaxHarmonics; ++n) {
-      const bool used = n < out.m;
-      out.a_rad[axis][n] = used ? in.a_arcsec[n] * kRadPerArcsec : 0.0;
-      out.b_rad[axis][n] = used ? in.b_arcsec[n] * kRadPerArcsec : 0.0;
-    }
-  }
+namespace {
+
+// Two running sums per axis, the odd-indexed and the even-indexed harmonics, as the two lanes of a
+// GCC vector (vector_size(16): two doubles). Vector extensions are lane-wise IEEE arithmetic:
+// on x86-64 they become SSE2 instructions, on targets without double SIMD (Cortex-M7, PowerPC
+// e500/750) GCC lowers them to the same scalar operations in the same order, so every target
+// rounds identically. The summation order is fixed here in the source:
+//   angle = a0 + (sum over n = 1, 3, 5, ... + sum over n = 2, 4, 6, ...)
+typedef double Lanes __attribute__((vector_size(16)));
+
+__attribute__((always_inline)) inline Lanes load2(const double* p) {
+  Lanes v;
+  __builtin_memcpy(&v, p, sizeof v);  // unaligned load of p[0], p[1]
+  return v;
 }
 
-void evaluateModel(const FourierModel& model, const Harmonics& h, double angles_rad[kAxisCount]) {
-  static_assert(kAxisCount == 3, "one running sum per axis below");
-  const int m = clampHarmonics(model.m < h.m ? model.m : h.m);
-  // Harmonic-major: each cos(n u), sin(n u) is loaded once for the three axes, and the three sums
-  // stay in registers (written out, as -O2 does not unroll an inner axis loop). Every axis is still
-  // summed in the order a0, n = 1, 2, ..., M.
-  double yaw_rad = model.a0_rad[0];
-  double roll_rad = model.a0_rad[1];
-  double pitch_rad = model.a0_rad[2];
-  for (int n = 0; n < m; ++n) {
-    const double c = h.cos_nu[n];
-    const double s = h.sin_nu[n];
-    yaw_rad += model.a_rad[0][n] * c + model.b_rad[0][n] * s;
-    roll_rad += model.a_rad[1][n] * c + model.b_rad[1][n] * s;
-    pitch_rad += model.a_rad[2][n] * c + model.b_rad[2][n] * s;
+void evaluateOne(const DatumSet& set, const Harmonics& h, int m, double out_rad[kAxisCount]) {
+  const AxisCoefficients& y = set.axis[0];
+  const AxisCoefficients& r = set.axis[1];
+  const AxisCoefficients& p = set.axis[2];
+  Lanes acc_y = {0.0, 0.0}, acc_r = {0.0, 0.0}, acc_p = {0.0, 0.0};
+  int n = 0;
+  for (; n + 1 < m; n += 2) {
+    const Lanes c = load2(&h.cos_nu[n]);
+    const Lanes s = load2(&h.sin_nu[n]);
+    acc_y += load2(&y.a_arcsec[n]) * c + load2(&y.b_arcsec[n]) * s;
+    acc_r += load2(&r.a_arcsec[n]) * c + load2(&r.b_arcsec[n]) * s;
+    acc_p += load2(&p.a_arcsec[n]) * c + load2(&p.b_arcsec[n]) * s;
   }
-  angles_rad[0] = yaw_rad;
-  angles_rad[1] = roll_rad;
-  angles_rad[2] = pitch_rad;
+  if (n < m) {  // odd M: the last harmonic joins lane 0
+    acc_y[0] += y.a_arcsec[n] * h.cos_nu[n] + y.b_arcsec[n] * h.sin_nu[n];
+    acc_r[0] += r.a_arcsec[n] * h.cos_nu[n] + r.b_arcsec[n] * h.sin_nu[n];
+    acc_p[0] += p.a_arcsec[n] * h.cos_nu[n] + p.b_arcsec[n] * h.sin_nu[n];
+  }
+  out_rad[0] = (y.a0_arcsec + (acc_y[0] + acc_y[1])) * kRadPerArcsec;
+  out_rad[1] = (r.a0_arcsec + (acc_r[0] + acc_r[1])) * kRadPerArcsec;
+  out_rad[2] = (p.a0_arcsec + (acc_p[0] + acc_p[1])) * kRadPerArcsec;
+}
+
+}  // namespace
+
+void evaluateSets(const DatumSet* const* sets, int count, const Harmonics& h,
+                  double (*angles_rad)[kAxisCount]) {
+  if (count < 0 || count > kMaxSetsPerCycle) {
+    return;  // more than a cycle can need: nothing is evaluated
+  }
+  const int m = clampHarmonics(h.m);
+  for (int k = 0; k < count; ++k) {
+    evaluateOne(*sets[k], h, m, angles_rad[k]);
+  }
 }
 
 }  // namespace lfe

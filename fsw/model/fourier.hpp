@@ -18,25 +18,19 @@ struct Harmonics {
   double sin_nu[kMaxHarmonics];
 };
 
-// One datum set in radians, ready to evaluate. Index [axis][n-1] as the table (axis 0 yaw,
-// 1 roll, 2 pitch); harmonics from m on are 0.
-struct FourierModel {
-  int m;  // 0..kMaxHarmonics
-  double a0_rad[kAxisCount];
-  double a_rad[kAxisCount][kMaxHarmonics];
-  double b_rad[kAxisCount][kMaxHarmonics];
-};
+// The most datum sets one cycle evaluates: two pair sets + the ABC residual + the external set.
+constexpr int kMaxSetsPerCycle = 4;
 
 // Harmonics of the phase u for n = 1..m (m clamped to 0..kMaxHarmonics): one sinCos, then the
 // angle-addition recurrence (MDL-001, MDL-002). u outside the sinCos range gives NaN harmonics.
 void computeHarmonics(double u_rad, int m, Harmonics& h);
 
-// Copy a table's datum set, arcsec -> rad, keeping harmonics 1..m (m clamped to 0..kMaxHarmonics)
-// and zeroing the rest (MDL-003).
-void loadModel(const DatumSet& set, int m, FourierModel& out);
-
-// angles_rad[axis] = a0 + sum_{n=1..M} a_n cos(n u) + b_n sin(n u), M = min(model.m, h.m): compute
-// the harmonics for the table's M (one M per table). Summed in the order n = 1..M (MDL-004).
-void evaluateModel(const FourierModel& model, const Harmonics& h, double angles_rad[kAxisCount]);
+// angles_rad[k][axis] = (a0 + sum_{n=1..h.m} a_n cos(n u) + b_n sin(n u)) * kRadPerArcsec for each
+// of the count (<= kMaxSetsPerCycle) sets, straight from the table's storage (arcsec, the wire
+// unit, so that a table dump re-encodes bit for bit). One pass over the harmonics serves every set:
+// each cos(n u), sin(n u) is loaded once. Each axis is summed in the order a0, n = 1, 2, ..., M
+// and converted by one multiplication at the end (MDL-003, MDL-004).
+void evaluateSets(const DatumSet* const* sets, int count, const Harmonics& h,
+                  double (*angles_rad)[kAxisCount]);
 
 }  // namespace lfe

@@ -61,6 +61,18 @@ double wrapSum(double hi, double lo) {
   if (!(std::fabs(hi) <= kMaxWrapAngle_rad)) {  // also NaN and infinity
     return kNaN;
   }
+  // Fast paths for the common on-board case (a phase within one turn of [0, 2 pi)): the same
+  // reduction with k = 0, -1 or +1 fixed, taken only when its remainder is in range, so the
+  // result is bit-identical to the general path below.
+  if (hi >= 0.0 && hi < math::kTwoPi && lo == 0.0) {
+    return hi + 0.0;
+  }
+  if (hi >= -math::kTwoPi && hi < 2.0 * math::kTwoPi) {
+    const double r1 = reduce(hi, lo, hi < 0.0 ? -1.0 : 1.0);
+    if (r1 >= 0.0 && r1 < math::kTwoPi) {
+      return r1 + 0.0;
+    }
+  }
   double k = std::floor(hi * kInvTwoPi);
   double r = reduce(hi, lo, k);
   // k is off by one when hi is within rounding of a multiple of 2 pi: retry once. A remainder that

@@ -60,7 +60,8 @@ TEST(Attitude, PairIsSymmetric) {
   CHECK(p12.q_j2000_from_pair.angularDistance(p21.q_j2000_from_pair) < 1e-15);
   // The pair frame rotates by d/2 about the common normal (hand: the bisector moves by d/2).
   DOUBLES_EQUAL(d / 2.0, p12.q_j2000_from_pair.angularDistance(Quat::Identity()), 1e-13);
-  DOUBLES_EQUAL(d, p12.angle_rad - g12.nominal_angle_rad, 1e-13);
+  DOUBLES_EQUAL(d, p12.deviation_rad, 1e-15);
+  DOUBLES_EQUAL(d, p21.deviation_rad, 1e-15);
 }
 
 // ATT-003: single-head attitude = q_j2000_from_sensor * conj(q_body_from_sensor).

@@ -394,3 +394,24 @@ TEST(Trig, Atan2SpecialValues) {
   // Subnormal ratio: atan t = t, correctly rounded.
   CHECK(ulpError(arcTan2(1e-300, 1e10), std::atan2(1e-300L, 1e10L)) <= kAtan2BoundUlp);
 }
+
+// MATH-010: arcTanSmall is within 1 ulp of atanl for |t| <= 0.01 (dense grid), and beyond that it
+// returns exactly arcTan2(t, 1); NaN gives NaN.
+TEST_GROUP(TrigSmallAtan){};
+
+TEST(TrigSmallAtan, KernelAndFallback) {
+  double worst = 0.0;
+  for (int i = -200000; i <= 200000; ++i) {
+    const double t = lfe::math::kSmallAtanMax * i / 200000.0;
+    if (t == 0.0) continue;
+    worst = std::fmax(worst, ulpError(lfe::math::arcTanSmall(t), std::atan(static_cast<long double>(t))));
+  }
+  std::printf("\n  MATH-010 arcTanSmall [-0.01, 0.01]: max error %.3f ulp\n", worst);
+  CHECK(worst <= 1.0);
+  for (double t : {0.0100001, -0.5, 3.0, 1e10, -1e300}) {
+    const double a = lfe::math::arcTanSmall(t), b = lfe::math::arcTan2(t, 1.0);
+    CHECK(std::memcmp(&a, &b, sizeof a) == 0);
+  }
+  CHECK(std::isnan(lfe::math::arcTanSmall(std::nan(""))));
+  DOUBLES_EQUAL(0.0, lfe::math::arcTanSmall(0.0), 0.0);
+}

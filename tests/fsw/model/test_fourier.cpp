@@ -15,12 +15,10 @@
 
 using lfe::computeHarmonics;
 using lfe::DatumSet;
-using lfe::evaluateModel;
-using lfe::FourierModel;
+using lfe::evaluateSets;
 using lfe::Harmonics;
 using lfe::kAxisCount;
 using lfe::kMaxHarmonics;
-using lfe::loadModel;
 
 namespace {
 
@@ -59,24 +57,27 @@ TEST(Fourier, ArcsecFactorIsPiOver648000) {
   CHECK(std::fabs(static_cast<long double>(lfe::kRadPerArcsec) - exact) <= half_ulp);
 }
 
-// MDL-003: loadModel converts each used coefficient by one multiplication with kRadPerArcsec
-// (expected value: the same product computed here), zeroes harmonics from m on, clamps m.
-TEST(Fourier, LoadModelConvertsAndZeroesUnused) {
+// MDL-003: each angle is the arcsec sum, in the documented order, converted by one multiplication
+// with kRadPerArcsec (expected value: the same sums and product written out here, scalar).
+TEST(Fourier, ConversionIsOneMultiplication) {
   std::mt19937_64 rng(11u);
   const DatumSet set = randomSet(rng);
-  for (int m = -2; m <= kMaxHarmonics + 2; ++m) {
-    FourierModel model{};
-    loadModel(set, m, model);
-    const int m_used = m < 0 ? 0 : (m > kMaxHarmonics ? kMaxHarmonics : m);
-    CHECK_EQUAL(m_used, model.m);
+  const DatumSet* sets[1] = {&set};
+  for (int m = 0; m <= kMaxHarmonics; ++m) {
+    Harmonics h{};
+    computeHarmonics(0.9, m, h);
+    double angles_rad[1][kAxisCount] = {};
+    evaluateSets(sets, 1, h, angles_rad);
     for (int axis = 0; axis < kAxisCount; ++axis) {
-      CHECK(sameBits(set.axis[axis].a0_arcsec * lfe::kRadPerArcsec, model.a0_rad[axis]));
-      for (int n = 0; n < kMaxHarmonics; ++n) {
-        const double a = n < m_used ? set.axis[axis].a_arcsec[n] * lfe::kRadPerArcsec : 0.0;
-        const double b = n < m_used ? set.axis[axis].b_arcsec[n] * lfe::kRadPerArcsec : 0.0;
-        CHECK(sameBits(a, model.a_rad[axis][n]));
-        CHECK(sameBits(b, model.b_rad[axis][n]));
+      // The documented order: odd-numbered harmonics (index 0, 2, ...) and even-numbered ones
+      // (index 1, 3, ...) in two running sums, a0 + (odd + even), then one multiplication.
+      const lfe::AxisCoefficients& c = set.axis[axis];
+      double lane0 = 0.0, lane1 = 0.0;
+      for (int n = 0; n < m; ++n) {
+        double& lane = (n % 2 == 0) ? lane0 : lane1;
+        lane += c.a_arcsec[n] * h.cos_nu[n] + c.b_arcsec[n] * h.sin_nu[n];
       }
+      CHECK(sameBits((c.a0_arcsec + (lane0 + lane1)) * lfe::kRadPerArcsec, angles_rad[0][axis]));
     }
   }
 }
@@ -133,7 +134,7 @@ TEST(Fourier, HarmonicRecurrenceErrorBounded) {
 
 // MDL-004: the model equals direct evaluation with cosl/sinl for random coefficients, M = 0..8,
 // 20,000 values of u each (u in [0, 2 pi) plus some outside, as the phase may come unwrapped),
-// within 1e-15 of the sum of |coefficients|.
+// within 1e-15 of the sum of |coefficients|; up to four sets evaluated together.
 TEST(Fourier, ModelMatchesDirectEvaluation) {
   std::mt19937_64 rng(2017u);
   std::uniform_real_distribution<double> phase(0.0, lfe::math::kTwoPi);
@@ -141,26 +142,34 @@ TEST(Fourier, ModelMatchesDirectEvaluation) {
   double worst = 0.0;
   for (int m = 0; m <= kMaxHarmonics; ++m) {
     for (int trial = 0; trial < 4; ++trial) {
-      const DatumSet set = randomSet(rng);
-      FourierModel model{};
-      loadModel(set, m, model);
+      DatumSet set[lfe::kMaxSetsPerCycle];
+      const DatumSet* sets[lfe::kMaxSetsPerCycle];
+      for (int k = 0; k < lfe::kMaxSetsPerCycle; ++k) {
+        set[k] = randomSet(rng);
+        sets[k] = &set[k];
+      }
+      const int count = 1 + trial;  // 1..4 sets in one pass
       for (int i = 0; i < 5000; ++i) {
         const double u_rad = (i % 10 == 0) ? phase_wide(rng) : phase(rng);
         Harmonics h{};
         computeHarmonics(u_rad, m, h);
-        double angles_rad[kAxisCount] = {};
-        evaluateModel(model, h, angles_rad);
-        for (int axis = 0; axis < kAxisCount; ++axis) {
-          long double direct = model.a0_rad[axis];
-          double scale = std::fabs(model.a0_rad[axis]);
-          for (int n = 1; n <= m; ++n) {
-            const long double nu = static_cast<long double>(n) * u_rad;
-            direct += model.a_rad[axis][n - 1] * std::cos(nu) +
-                      model.b_rad[axis][n - 1] * std::sin(nu);
-            scale += std::fabs(model.a_rad[axis][n - 1]) + std::fabs(model.b_rad[axis][n - 1]);
+        double angles_rad[lfe::kMaxSetsPerCycle][kAxisCount] = {};
+        evaluateSets(sets, count, h, angles_rad);
+        for (int k = 0; k < count; ++k) {
+          for (int axis = 0; axis < kAxisCount; ++axis) {
+            const lfe::AxisCoefficients& c = set[k].axis[axis];
+            long double direct = c.a0_arcsec;
+            double scale = std::fabs(c.a0_arcsec);
+            for (int n = 1; n <= m; ++n) {
+              const long double nu = static_cast<long double>(n) * u_rad;
+              direct += c.a_arcsec[n - 1] * std::cos(nu) + c.b_arcsec[n - 1] * std::sin(nu);
+              scale += std::fabs(c.a_arcsec[n - 1]) + std::fabs(c.b_arcsec[n - 1]);
+            }
+            direct *= lfe::kRadPerArcsec;
+            scale *= lfe::kRadPerArcsec;
+            const double rel = static_cast<double>(std::fabs(angles_rad[k][axis] - direct)) / scale;
+            worst = std::fmax(worst, rel);
           }
-          const double rel = static_cast<double>(std::fabs(angles_rad[axis] - direct)) / scale;
-          worst = std::fmax(worst, rel);
         }
       }
     }
@@ -170,29 +179,28 @@ TEST(Fourier, ModelMatchesDirectEvaluation) {
   CHECK(worst <= kModelRelativeBound);
 }
 
-// MDL-004: M = 0 gives a0 exactly; a model with more harmonics than h uses only h.m of them.
-TEST(Fourier, ModelUsesMinimumOfModelAndHarmonicsOrder) {
+// MDL-004: the harmonics' order decides M: coefficients above h.m are never read, and a count of
+// 0 or above kMaxSetsPerCycle writes nothing.
+TEST(Fourier, HarmonicsOrderDecidesM) {
   std::mt19937_64 rng(5u);
-  const DatumSet set = randomSet(rng);
-  FourierModel model0{};
-  loadModel(set, 0, model0);
+  DatumSet a = randomSet(rng);
+  DatumSet b = a;
+  for (int axis = 0; axis < kAxisCount; ++axis) {
+    for (int n = 3; n < kMaxHarmonics; ++n) {
+      b.axis[axis].a_arcsec[n] = 1e300;  // must not be read with M = 3
+      b.axis[axis].b_arcsec[n] = -1e300;
+    }
+  }
+  const DatumSet* sa[1] = {&a};
+  const DatumSet* sb[1] = {&b};
   Harmonics h{};
-  computeHarmonics(0.7, 0, h);
-  double angles_rad[kAxisCount] = {};
-  evaluateModel(model0, h, angles_rad);
-  for (int axis = 0; axis < kAxisCount; ++axis) {
-    CHECK(sameBits(model0.a0_rad[axis], angles_rad[axis]));
-  }
-  FourierModel model8{};
-  loadModel(set, 8, model8);
-  FourierModel model3{};
-  loadModel(set, 3, model3);
   computeHarmonics(0.7, 3, h);
-  double angles8_rad[kAxisCount] = {};
-  double angles3_rad[kAxisCount] = {};
-  evaluateModel(model8, h, angles8_rad);
-  evaluateModel(model3, h, angles3_rad);
-  for (int axis = 0; axis < kAxisCount; ++axis) {
-    CHECK(sameBits(angles3_rad[axis], angles8_rad[axis]));
-  }
+  double ra[1][kAxisCount] = {}, rb[1][kAxisCount] = {};
+  evaluateSets(sa, 1, h, ra);
+  evaluateSets(sb, 1, h, rb);
+  for (int axis = 0; axis < kAxisCount; ++axis) CHECK(sameBits(ra[0][axis], rb[0][axis]));
+  double untouched[1][kAxisCount] = {{7.0, 7.0, 7.0}};
+  evaluateSets(sa, 0, h, untouched);
+  evaluateSets(sa, lfe::kMaxSetsPerCycle + 1, h, untouched);
+  for (int axis = 0; axis < kAxisCount; ++axis) DOUBLES_EQUAL(7.0, untouched[0][axis], 0.0);
 }
