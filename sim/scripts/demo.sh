@@ -42,8 +42,8 @@ report = {}
 for name in ["noiseless-without", "noiseless-with", "noisy-without", "noisy-with"]:
     e = json.load(open(f"{out}/{name}.error.json"))
     report[name] = e
-    modes = " ".join(f"{m}={v:.3f}" for m, v in sorted(e.get("rms_by_mode_arcsec", {}).items()))
-    print(f"   {name:18s} RMS {e['rms_arcsec']:8.4f}  max {e['max_arcsec']:8.4f}  epochs {e['valid']:6d}  by mode: {modes}")
+    modes = " ".join(f"{m}={v:.3g}" for m, v in sorted(e.get("rms_by_mode_arcsec", {}).items()))
+    print(f"   {name:18s} RMS {e['rms_arcsec']:10.3e}  max {e['max_arcsec']:10.3e}  epochs {e['valid']:6d}  by mode: {modes}")
 json.dump({"foundation": report}, open(f"{out}/report.json", "w"), indent=2)
 print(f"   written: {out}/report.json, replay CSVs, TM packet files, summaries")
 PY
