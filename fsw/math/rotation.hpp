@@ -12,6 +12,8 @@
 
 #include "common/eigen.hpp"
 #include "common/types.hpp"
+#include <cmath>
+
 #include "math/trig.hpp"
 
 namespace lfe::math {
@@ -20,14 +22,34 @@ namespace lfe::math {
 inline Quat toEigen(const WireQuat& q) { return Quat(q.w, q.x, q.y, q.z); }
 inline WireQuat toWire(const Quat& q) { return WireQuat{q.w(), q.x(), q.y(), q.z()}; }
 
-// q_target_from_source for datum angles [yaw, roll, pitch] in rad. |angle| <= 1 deg is the
-// table's bound; beyond 0.04 rad the general sin/cos kernel is used (still exact).
-// Inline: three of these run every cycle.
+// q_target_from_source for datum angles [yaw, roll, pitch] in rad. A valid table bounds every
+// angle to 1 degree (table.hpp kMaxAxisSumArcsec), so the half-angles stay below 0.0088 rad, inside
+// the sinCosSmall kernel's range; the three half-angle sines and cosines are then evaluated with
+// that kernel's polynomials as the lanes of one GCC vector (lane-wise IEEE: SSE2 on x86-64, the
+// same scalar operations in the same order elsewhere). Larger angles take the scalar path
+// (sinCosSmall, which falls back to sinCos): exact either way. Inline: three run every cycle.
+typedef double Lanes2 __attribute__((vector_size(16)));
+
 inline Quat datumRotation(const double angles_rad[3]) {
-  double sz, cz, sx, cx, sy, cy;  // half-angle sines and cosines
-  sinCosSmall(0.5 * angles_rad[0], sz, cz);  // yaw about z
-  sinCosSmall(0.5 * angles_rad[1], sx, cx);  // roll about x
-  sinCosSmall(0.5 * angles_rad[2], sy, cy);  // pitch about y
+  const double hz = 0.5 * angles_rad[0], hx = 0.5 * angles_rad[1], hy = 0.5 * angles_rad[2];
+  double sz, cz, sx, cx, sy, cy;  // half-angle sines and cosines: yaw (z), roll (x), pitch (y)
+  if (std::fabs(hz) <= kSmallAngleMax_rad && std::fabs(hx) <= kSmallAngleMax_rad &&
+      std::fabs(hy) <= kSmallAngleMax_rad) {
+    // sinCosSmall's polynomials: yaw and roll as the two lanes of a vector, pitch as a scalar.
+    const Lanes2 x = {hz, hx};
+    const Lanes2 z = x * x;
+    const Lanes2 s = x + x * (z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0))));
+    const Lanes2 c = 1.0 + z * (-0.5 + z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0))));
+    const double zy = hy * hy;
+    sy = hy + hy * (zy * (-1.0 / 6.0 + zy * (1.0 / 120.0 + zy * (-1.0 / 5040.0))));
+    cy = 1.0 + zy * (-0.5 + zy * (1.0 / 24.0 + zy * (-1.0 / 720.0 + zy * (1.0 / 40320.0))));
+    sz = s[0], sx = s[1];
+    cz = c[0], cx = c[1];
+  } else {
+    sinCosSmall(hz, sz, cz);
+    sinCosSmall(hx, sx, cx);
+    sinCosSmall(hy, sy, cy);
+  }
   // p = qz(yaw) * qx(roll), written out (each factor has two non-zero components).
   const double pw = cz * cx, px = cz * sx, py = sz * sx, pz = cx * sz;
   // q = p * qy(pitch).
