@@ -152,7 +152,7 @@ Reject Compensator::ingestStar(const StarSample& sample) {
   Reject reason = Reject::None;
   if ((sample.status & star_status::kAttitudeValid) == 0u) {
     reason = Reject::SensorInvalid;
-  } else if (hist.n > 0u && !(sample.t_s > hist.newest().t_s)) {
+  } else if (hist.n > 0u && !(sample.t_s > hist.times()[hist.n - 1u])) {
     reason = Reject::OutOfOrder;
   } else if (sample.t_s < stale_before_s_) {
     reason = Reject::Stale;
@@ -168,9 +168,10 @@ Reject Compensator::ingestStar(const StarSample& sample) {
     hist.first = (hist.first + 1u) & (kHistory - 1u);  // drop the oldest
     --hist.n;
   }
-  HeadSample& slot = hist.s[(hist.first + hist.n) & (kHistory - 1u)];
-  slot.t_s = sample.t_s;
-  slot.q_j2000_from_sensor = math::toEigen(sample.q_j2000_from_sensor);
+  const unsigned slot = (hist.first + hist.n) & (kHistory - 1u);
+  const Quat q = math::toEigen(sample.q_j2000_from_sensor);
+  hist.t_s[slot] = hist.t_s[slot + kHistory] = sample.t_s;
+  hist.q_j2000_from_sensor[slot] = hist.q_j2000_from_sensor[slot + kHistory] = q;
   ++hist.n;
   ++counters_.accepted[h];
   return Reject::None;
@@ -203,40 +204,40 @@ Reject Compensator::ingestGps(const GpsFix& fix) {
 
 bool Compensator::alignHead(int head, double t_s, Quat& q_out, bool& extrapolated) const {
   const HeadHistory& hist = heads_[head];
+  const double* t = hist.times();
+  const Quat* q = hist.quats();
+  const unsigned n = hist.n;
   extrapolated = false;
-  unsigned i = 0u;
-  while (i < hist.n && hist.at(i).t_s < t_s) {
+  unsigned i = 0u;  // first sample not before the epoch
+  while (i < n && t[i] < t_s) {
     ++i;
   }
-  if (i < hist.n) {
-    if (hist.at(i).t_s == t_s) {
-      q_out = hist.at(i).q_j2000_from_sensor.normalized();
+  unsigned i0, i1;  // the two samples to blend
+  if (i < n) {
+    if (t[i] == t_s) {
+      q_out = q[i].normalized();
       return true;
     }
     if (i == 0u) {
       return false;  // every sample is after the epoch: no backward extrapolation
     }
-    const HeadSample& s0 = hist.at(i - 1u);
-    const HeadSample& s1 = hist.at(i);
-    const double gap = s1.t_s - s0.t_s;
-    if (gap > config_.max_interpolation_gap_s) {
+    i0 = i - 1u;
+    i1 = i;
+  } else {
+    // Every sample is before the epoch: bounded linear extrapolation from the newest two.
+    if (n < 2u || t_s - t[n - 1u] > config_.max_extrapolation_s) {
       return false;
     }
-    q_out = nlerp(s0.q_j2000_from_sensor, s1.q_j2000_from_sensor, (t_s - s0.t_s) / gap);
-    return true;
+    i0 = n - 2u;
+    i1 = n - 1u;
+    extrapolated = true;
   }
-  // Every sample is before the epoch: bounded linear extrapolation from the newest two.
-  if (hist.n < 2u || t_s - hist.newest().t_s > config_.max_extrapolation_s) {
-    return false;
-  }
-  const HeadSample& s0 = hist.at(hist.n - 2u);
-  const HeadSample& s1 = hist.newest();
-  const double gap = s1.t_s - s0.t_s;
+  const double gap = t[i1] - t[i0];
   if (gap > config_.max_interpolation_gap_s) {
+    extrapolated = false;
     return false;
   }
-  q_out = nlerp(s0.q_j2000_from_sensor, s1.q_j2000_from_sensor, (t_s - s0.t_s) / gap);
-  extrapolated = true;
+  q_out = nlerp(q[i0], q[i1], (t_s - t[i0]) / gap);
   return true;
 }
 

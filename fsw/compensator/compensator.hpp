@@ -81,19 +81,17 @@ class Compensator {
  private:
   static constexpr int kHistory = 4;  // samples kept per head (enough to bracket with 0.3 s lag)
 
-  struct HeadSample {
-    double t_s;
-    Quat q_j2000_from_sensor;  // as received (the decoder bounds | |q| - 1 | by 1e-6)
-  };
-  // Ring of the newest samples: sample i (0 = oldest) is s[(first + i) & (kHistory - 1)].
+  // The newest samples of one head, oldest first (times strictly increasing). A ring whose every
+  // slot is stored twice (at k and k + kHistory), so that the n samples from `first` on are always
+  // contiguous: insertion stays O(1) and the per-cycle search runs over a plain array.
   struct HeadHistory {
-    HeadSample s[kHistory];
+    double t_s[2 * kHistory];
+    Quat q_j2000_from_sensor[2 * kHistory];  // as received (the decoder bounds | |q| - 1 | by 1e-6)
     unsigned first;
     unsigned n;
-    const HeadSample& at(unsigned i) const { return s[(first + i) & (kHistory - 1u)]; }
-    const HeadSample& newest() const { return at(n - 1u); }
+    const double* times() const { return &t_s[first]; }
+    const Quat* quats() const { return &q_j2000_from_sensor[first]; }
   };
-  static_assert((kHistory & (kHistory - 1)) == 0, "ring size must be a power of two");
 
   bool alignHead(int head, double t_s, Quat& q_out, bool& extrapolated) const;
   bool phaseAt(double t_s, double& u_rad, uint16_t& flags) const;
