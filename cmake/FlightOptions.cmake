@@ -10,9 +10,13 @@
 #   EIGEN_DONT_VECTORIZE        Eigen's SIMD paths reorder sums: no bit-exactness across targets
 #   EIGEN_NO_MALLOC             any Eigen heap use asserts (fixed-size types never need it)
 #   EIGEN_MPL2_ONLY             only MPL2-licensed Eigen code
+#   -ffp-contract=off           also here: fsw headers hold inline maths (datum rotation, boresight,
+#                               small-angle kernels) that ground tools compile into their own code;
+#                               the ground must compute the same datum as the board.
 add_library(lfe_eigen_config INTERFACE)
 target_compile_definitions(lfe_eigen_config INTERFACE
   EIGEN_DONT_VECTORIZE EIGEN_NO_MALLOC EIGEN_MPL2_ONLY)
+target_compile_options(lfe_eigen_config INTERFACE -ffp-contract=off)
 target_link_libraries(lfe_eigen_config INTERFACE Eigen3::Eigen)
 
 add_library(lfe_flight_options INTERFACE)

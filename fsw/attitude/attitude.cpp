@@ -99,6 +99,9 @@ bool pairAttitude(const Vec3& b1_j2000, const Vec3& b2_j2000, const PairGeometry
 }
 
 Quat fuseAttitudes(const Quat* q, int n) {
+  if (n <= 0) {
+    return Quat::Identity();
+  }
   double w = q[0].w(), x = q[0].x(), y = q[0].y(), z = q[0].z();
   for (int i = 1; i < n && i < 8; ++i) {
     const double dot = q[0].w() * q[i].w() + q[0].x() * q[i].x() + q[0].y() * q[i].y() +

@@ -56,6 +56,7 @@ CompensatorConfig defaultCompensatorConfig() {
   }
   c.max_interpolation_gap_s = 0.6;   // a 10 Hz head may drop up to five samples in a row
   c.max_extrapolation_s = 0.3;
+  c.min_extrapolation_base_s = 0.05;  // half a 10 Hz period: noise gain at most 7 at 0.3 s
   c.max_sample_age_s = 2.0;
   c.max_future_s = 2.0;              // a wrong (future) time tag must not block the head
   c.gps_max_age_s = 60.0;            // u propagated at the orbit rate: ~1e-6 rad drift per minute
@@ -91,6 +92,7 @@ ConfigStatus Compensator::configure(const CompensatorConfig& config) {
     }
   }
   if (!(config.max_interpolation_gap_s > 0.0) || !(config.max_extrapolation_s >= 0.0) ||
+      !(config.min_extrapolation_base_s > 0.0) ||
       !(config.max_sample_age_s > 0.0) || !(config.max_future_s > 0.0) || !(config.gps_max_age_s > 0.0) ||
       !(config.gps_fresh_s > 0.0) || !(config.iba_alarm_rad > 0.0)) {
     return ConfigStatus::BadLimit;
@@ -134,7 +136,9 @@ void Compensator::removeTable() { has_table_ = false; }
 void Compensator::countRejected(Source source, Reject reason) {
   const int s = static_cast<int>(source) < kSourceCount ? static_cast<int>(source)
                                                         : static_cast<int>(Source::Unknown);
-  const int r = static_cast<int>(reason) < kRejectCount ? static_cast<int>(reason) : 0;
+  // A reason outside the enum (a caller's bug) still counts as a rejection, never as accepted.
+  const int r = static_cast<int>(reason) < kRejectCount ? static_cast<int>(reason)
+                                                        : static_cast<int>(Reject::OutOfRange);
   if (r == 0) {
     ++counters_.accepted[s];
   } else {
@@ -152,6 +156,8 @@ Reject Compensator::ingestStar(const StarSample& sample) {
   Reject reason = Reject::None;
   if ((sample.status & star_status::kAttitudeValid) == 0u) {
     reason = Reject::SensorInvalid;
+  } else if (!std::isfinite(sample.t_s)) {
+    reason = Reject::OutOfRange;
   } else if (hist.n > 0u && !(sample.t_s > hist.times()[hist.n - 1u])) {
     reason = Reject::OutOfOrder;
   } else if (sample.t_s < stale_before_s_) {
@@ -183,6 +189,8 @@ Reject Compensator::ingestGps(const GpsFix& fix) {
   double rate = 0.0;
   if ((fix.status & gps_status::kFixValid) == 0u) {
     reason = Reject::SensorInvalid;
+  } else if (!std::isfinite(fix.t_s)) {
+    reason = Reject::OutOfRange;
   } else if (have_gps_ && !(fix.t_s > gps_t_s_)) {
     reason = Reject::OutOfOrder;
   } else if (have_epoch_ && fix.t_s < last_epoch_s_ - config_.gps_max_age_s) {
@@ -225,7 +233,8 @@ bool Compensator::alignHead(int head, double t_s, Quat& q_out, bool& extrapolate
     i1 = i;
   } else {
     // Every sample is before the epoch: bounded linear extrapolation from the newest two.
-    if (n < 2u || t_s - t[n - 1u] > config_.max_extrapolation_s) {
+    if (n < 2u || t_s - t[n - 1u] > config_.max_extrapolation_s ||
+        t[n - 1u] - t[n - 2u] < config_.min_extrapolation_base_s) {
       return false;
     }
     i0 = n - 2u;
@@ -247,7 +256,7 @@ bool Compensator::phaseAt(double t_s, double& u_rad, uint16_t& flags) const {
     return true;
   }
   const double age = t_s - gps_t_s_;
-  if (!have_gps_ || std::fabs(age) > config_.gps_max_age_s) {
+  if (!have_gps_ || !(std::fabs(age) <= config_.gps_max_age_s)) {  // NaN: unavailable
     flags = static_cast<uint16_t>(flags | out_flags::kPhaseUnavailable);
     return false;
   }
@@ -287,6 +296,11 @@ struct CycleSets {
 
 void Compensator::step(double t_s, CycleOutput& out) {
   out = CycleOutput{};
+  ++counters_.cycles;
+  if (!std::isfinite(t_s)) {
+    ++counters_.cycles_by_mode[0];  // no epoch: no attitude, and the time limits stay as they were
+    return;
+  }
   out.t_s = t_s;
   uint16_t flags = 0;
 
@@ -387,15 +401,26 @@ void Compensator::step(double t_s, CycleOutput& out) {
   Quat q_j2000_from_ref = Quat::Identity();
   if (used_heads == 3) {
     Quat corrected[kPairCount];
+    double applied[3] = {0.0, 0.0, 0.0};  // sum of the pair corrections (the reference's is 0)
     int n = 0;
     for (int p = 0; p < kPairCount; ++p) {
-      if (bit(pair_mask, p)) {
-        corrected[n++] = pair_idx[p] >= 0
-                             ? math::applyDatumCorrection(pair[p].q_j2000_from_pair, sets.angles_rad[pair_idx[p]])
-                             : pair[p].q_j2000_from_pair;
+      if (!bit(pair_mask, p)) {
+        continue;
       }
+      corrected[n] = pair[p].q_j2000_from_pair;
+      if (pair_idx[p] >= 0) {
+        const double* a = sets.angles_rad[pair_idx[p]];
+        corrected[n] = math::applyDatumCorrection(corrected[n], a);
+        applied[0] += a[0], applied[1] += a[1], applied[2] += a[2];
+      }
+      ++n;
     }
     q_j2000_from_ref = fuseAttitudes(corrected, n);
+    // Diagnostics: the fused attitude moved by the mean of the pair corrections (first order).
+    const double inv_n = 1.0 / static_cast<double>(n);
+    out.internal_correction_rad[0] = applied[0] * inv_n;
+    out.internal_correction_rad[1] = applied[1] * inv_n;
+    out.internal_correction_rad[2] = applied[2] * inv_n;
   } else if (used_heads == 2) {
     q_j2000_from_ref = pair[pairOf(used)].q_j2000_from_pair;
   } else if (used_heads == 1) {
@@ -403,8 +428,11 @@ void Compensator::step(double t_s, CycleOutput& out) {
     q_j2000_from_ref = singleHeadAttitude(q_sensor[h], q_body_from_sensor_[h]);
   }
   if (mode_idx >= 0) {
-    q_j2000_from_ref = math::applyDatumCorrection(q_j2000_from_ref, sets.angles_rad[mode_idx]);
-    copy3(sets.angles_rad[mode_idx], out.internal_correction_rad);
+    const double* a = sets.angles_rad[mode_idx];
+    q_j2000_from_ref = math::applyDatumCorrection(q_j2000_from_ref, a);
+    out.internal_correction_rad[0] += a[0];  // three heads: on top of the pairs' mean
+    out.internal_correction_rad[1] += a[1];
+    out.internal_correction_rad[2] += a[2];
   }
 
   // 7. External datum: reference -> camera; then flags.
@@ -439,7 +467,6 @@ void Compensator::step(double t_s, CycleOutput& out) {
   last_epoch_s_ = t_s;
   stale_before_s_ = t_s - config_.max_sample_age_s;
   future_after_s_ = t_s + config_.max_future_s;
-  ++counters_.cycles;
   ++counters_.cycles_by_mode[used & 7u];
 }
 

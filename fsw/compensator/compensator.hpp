@@ -21,6 +21,8 @@ struct CompensatorConfig {
   WireQuat q_body_from_sensor[kHeadCount];  // nominal head installations (A, B, C)
   double max_interpolation_gap_s;  // [s] bracketing samples farther apart: head not interpolated
   double max_extrapolation_s;      // [s] epoch beyond the newest sample by more: head unavailable
+  double min_extrapolation_base_s; // [s] the newest two samples must be this far apart to
+                                   //     extrapolate (bounds the noise gain (t - t0) / (t1 - t0))
   double max_sample_age_s;         // [s] samples older than (last epoch - this) are Stale
   double max_future_s;             // [s] samples newer than (last epoch + this) are OutOfRange
   double gps_max_age_s;            // [s] phase from GPS older than this: phase unavailable
@@ -79,7 +81,9 @@ class Compensator {
   const CompensatorConfig& config() const { return config_; }
 
  private:
-  static constexpr int kHistory = 4;  // samples kept per head (enough to bracket with 0.3 s lag)
+  // Samples kept per head: 0.8 s at 10 Hz, enough to bracket an epoch with arrival lags up to
+  // about 0.6 s (docs/design/compensator.md).
+  static constexpr int kHistory = 8;
 
   // The newest samples of one head, oldest first (times strictly increasing). A ring whose every
   // slot is stored twice (at k and k + kHistory), so that the n samples from `first` on are always

@@ -262,6 +262,18 @@ Reject decodeDiagnosticsTm(const uint8_t* buf, size_t len, DiagnosticsTm& out) {
 
 // ---------- names ----------
 
+size_t missionPacketBytes(uint16_t apid) {
+  switch (apid) {
+    case kApidStarA:
+    case kApidStarB:
+    case kApidStarC: return kStarSampleBytes;
+    case kApidGps: return kGpsFixBytes;
+    case kApidAttitudeTm: return kAttitudeTmBytes;
+    case kApidDiagnosticsTm: return kDiagnosticsTmBytes;
+    default: return 0;
+  }
+}
+
 const char* rejectName(Reject reason) {
   // No default: -Wswitch (in -Wall, with -Werror) fails the build when a code is appended to
   // lfe::Reject without a name here.

@@ -125,6 +125,10 @@ Reject decodeAttitudeTm(const uint8_t* buf, size_t len, AttitudeTm& out);
 size_t encodeDiagnosticsTm(const DiagnosticsTm& in, uint8_t* buf, size_t cap);
 Reject decodeDiagnosticsTm(const uint8_t* buf, size_t len, DiagnosticsTm& out);
 
+// The fixed total size of the mission packet type an APID names, 0 for an APID that is not ours
+// (host framing uses it to check a length field before trusting it).
+size_t missionPacketBytes(uint16_t apid);
+
 // Stable snake_case name of a reason ("none", "truncated", "bad_crc", ...), for summaries and
 // CSV headers. "unknown" for values outside the enum.
 const char* rejectName(Reject reason);

@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "codec/crc16.hpp"
 #include "codec/packets.hpp"
 #include "codec/space_packet.hpp"
 
@@ -24,6 +25,18 @@ bool RecordedStream::open(const std::string& path, std::string& error) {
   file_.seekg(0, std::ios::beg);
   return true;
 }
+
+namespace {
+
+bool crcMatches(const uint8_t* p, size_t n) {
+  if (n < kPrimaryHeaderBytes + 2) {
+    return false;
+  }
+  const uint16_t stored = static_cast<uint16_t>((p[n - 2] << 8) | p[n - 1]);
+  return crc16Ccitt(p, n - 2) == stored;
+}
+
+}  // namespace
 
 bool RecordedStream::readPacket(std::vector<uint8_t>& out) {
   for (;;) {
@@ -51,12 +64,22 @@ bool RecordedStream::readPacket(std::vector<uint8_t>& out) {
     if (avail < kPrimaryHeaderBytes) {
       out.assign(p, p + avail);  // a header cut by the end of the file
       window_pos_ += avail;
+      stats_.bytes_framed += avail;
       ++stats_.truncated_tail;
       return true;
     }
-    const bool version_ok = (p[0] >> 5) == 0;
+    const uint16_t apid = static_cast<uint16_t>(((p[0] & 0x07u) << 8) | p[1]);
     const size_t total = ((static_cast<size_t>(p[4]) << 8) | p[5]) + 7u;
-    if (!version_ok || total < kPrimaryHeaderBytes + 2 || total > kMaxPacketBytes) {
+    const size_t fixed = missionPacketBytes(apid);
+    bool frame_ok = (p[0] >> 5) == 0;  // CCSDS version 0
+    if (frame_ok && fixed != 0) {
+      frame_ok = total == fixed;       // our packet types have one size each
+    } else if (frame_ok) {
+      // Another APID: only a complete frame whose CRC checks (a cut one cannot be told from noise).
+      frame_ok = total >= kPrimaryHeaderBytes + 2 && total <= kMaxPacketBytes && total <= avail &&
+                 crcMatches(p, total);
+    }
+    if (!frame_ok) {
       ++window_pos_;  // cannot start a packet: resynchronise
       ++stats_.bytes_skipped;
       continue;
@@ -67,72 +90,82 @@ bool RecordedStream::readPacket(std::vector<uint8_t>& out) {
     }
     out.assign(p, p + take);
     window_pos_ += take;
+    stats_.bytes_framed += take;
     return true;
   }
 }
 
-bool RecordedStream::hold() {
-  if (has_held_) {
-    return true;
+bool RecordedStream::lookahead(size_t count) {
+  while (pending_.size() < count) {
+    Pending next;
+    if (!readPacket(next.bytes)) {
+      return false;
+    }
+    ++stats_.packets_read;
+    PacketInfo info{};
+    next.timed = peekPacket(next.bytes.data(), next.bytes.size(), info) && info.has_time &&
+                 crcMatches(next.bytes.data(), next.bytes.size());
+    next.t_s = next.timed ? info.t_s : 0.0;
+    pending_.push_back(std::move(next));
   }
-  if (!readPacket(held_)) {
-    return false;
-  }
-  has_held_ = true;
-  ++stats_.packets_read;
-  PacketInfo info{};
-  held_timed_ = peekPacket(held_.data(), held_.size(), info) && info.has_time;
-  held_t_s_ = held_timed_ ? info.t_s : 0.0;
   return true;
 }
 
+void RecordedStream::deliverFront() {
+  Pending& front = pending_.front();
+  PacketInfo info{};
+  const bool parsed = peekPacket(front.bytes.data(), front.bytes.size(), info);
+  if (parsed && info.apid == kApidGps) {
+    gps_q_.push_back(std::move(front.bytes));
+    ++stats_.packets_to_gps_port;
+  } else {
+    star_q_.push_back(std::move(front.bytes));
+    ++stats_.packets_to_star_port;
+  }
+  pending_.pop_front();
+}
+
 void RecordedStream::fill() {
-  for (;;) {
-    if (!hold()) {
-      return;
+  while (lookahead(1)) {
+    const Pending& front = pending_.front();
+    if (front.timed && front.t_s > horizon_s_) {
+      if (front.t_s <= horizon_s_ + kGapS) {
+        return;  // not yet received at this horizon
+      }
+      // Far ahead: a gap if the next packet confirms the new time, else a single wrong tag.
+      const bool confirmed = lookahead(2) && pending_[1].timed &&
+                             pending_[1].t_s >= pending_[0].t_s - kGapS &&
+                             pending_[1].t_s <= pending_[0].t_s + kGapS;
+      if (confirmed) {
+        return;
+      }
     }
-    if (held_timed_ && held_t_s_ > horizon_s_ && held_t_s_ <= horizon_s_ + kMaxHoldS) {
-      return;  // not yet received at this horizon
-    }
-    PacketInfo info{};
-    const bool parsed = peekPacket(held_.data(), held_.size(), info);
-    if (parsed && info.apid == kApidGps) {
-      gps_q_.push_back(std::move(held_));
-      ++stats_.packets_to_gps_port;
-    } else {
-      star_q_.push_back(std::move(held_));
-      ++stats_.packets_to_star_port;
-    }
-    held_.clear();
-    has_held_ = false;
+    deliverFront();
   }
 }
 
 bool RecordedStream::firstTime(double& t_s) {
-  // Peek through the window without consuming: frame from a private cursor.
-  const size_t saved = window_pos_;
-  const uint64_t skipped = stats_.bytes_skipped;
-  const uint64_t truncated = stats_.truncated_tail;
-  std::vector<uint8_t> pkt;
-  bool found = false;
-  for (int i = 0; i < 1000 && readPacket(pkt); ++i) {
-    PacketInfo info{};
-    if (peekPacket(pkt.data(), pkt.size(), info) && info.has_time) {
-      t_s = info.t_s;
-      found = true;
-      break;
+  while (lookahead(1)) {
+    if (pending_.front().timed) {
+      t_s = pending_.front().t_s;
+      return true;
     }
+    deliverFront();  // untimed or untrusted: queued for the first cycle
   }
-  // The window still holds everything read (the first chunk is 1 MiB): rewind the cursor.
-  window_pos_ = saved;
-  stats_.bytes_skipped = skipped;
-  stats_.truncated_tail = truncated;
-  return found;
+  return false;
+}
+
+bool RecordedStream::nextTime(double& t_s) {
+  if (!star_q_.empty() || !gps_q_.empty() || !lookahead(1) || !pending_.front().timed) {
+    return false;
+  }
+  t_s = pending_.front().t_s;
+  return true;
 }
 
 bool RecordedStream::exhausted() {
-  hold();  // look ahead without delivering: the horizon decides delivery
-  return eof_ && window_pos_ == window_.size() && !has_held_ && star_q_.empty() && gps_q_.empty();
+  lookahead(1);  // look ahead without delivering: the horizon decides delivery
+  return eof_ && window_pos_ == window_.size() && pending_.empty() && star_q_.empty() && gps_q_.empty();
 }
 
 PortStatus RecordedStream::pop(std::deque<std::vector<uint8_t>>& q, uint8_t* buf, size_t capacity,

@@ -37,6 +37,7 @@ void CycleRunner::drainStar() {
   for (int i = 0; i < kMaxPacketsPerPort; ++i) {
     size_t len = 0;
     const PortStatus st = star_.receive(buf_, sizeof buf_, len);
+    len = len < sizeof buf_ ? len : sizeof buf_;  // a driver must not claim more than it got room for
     if (st == PortStatus::Empty) {
       return;
     }
@@ -59,6 +60,7 @@ void CycleRunner::drainGps() {
   for (int i = 0; i < kMaxPacketsPerPort; ++i) {
     size_t len = 0;
     const PortStatus st = gps_.receive(buf_, sizeof buf_, len);
+    len = len < sizeof buf_ ? len : sizeof buf_;
     if (st == PortStatus::Empty) {
       return;
     }
@@ -88,11 +90,7 @@ void CycleRunner::sendTm(const CycleOutput& out) {
   att.table_id = out.table_id;
   att.phase_rad = out.phase_rad;
   att_seq_ = static_cast<uint16_t>((att_seq_ + 1u) & kSeqCountMask);
-  size_t n = encodeAttitudeTm(att, pkt, sizeof pkt);
-  SendStatus st = tm_.send(pkt, n);
-  counters_.tm_sent += st == SendStatus::SendOk ? 1u : 0u;
-  counters_.tm_retry += st == SendStatus::Retry ? 1u : 0u;
-  counters_.tm_errors += st == SendStatus::Error ? 1u : 0u;
+  send(pkt, encodeAttitudeTm(att, pkt, sizeof pkt));
 
   if (diag_every_ == 0u || (cycle_ % diag_every_) != 0u) {
     return;
@@ -119,8 +117,15 @@ void CycleRunner::sendTm(const CycleOutput& out) {
     }
     diag.rejected[r] = sum;
   }
-  n = encodeDiagnosticsTm(diag, pkt, sizeof pkt);
-  st = tm_.send(pkt, n);
+  send(pkt, encodeDiagnosticsTm(diag, pkt, sizeof pkt));
+}
+
+void CycleRunner::send(const uint8_t* packet, size_t length) {
+  if (length == 0u) {
+    ++counters_.tm_encode_errors;  // e.g. an epoch the CUC cannot carry: nothing to send
+    return;
+  }
+  const SendStatus st = tm_.send(packet, length);
   counters_.tm_sent += st == SendStatus::SendOk ? 1u : 0u;
   counters_.tm_retry += st == SendStatus::Retry ? 1u : 0u;
   counters_.tm_errors += st == SendStatus::Error ? 1u : 0u;

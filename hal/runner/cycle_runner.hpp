@@ -16,6 +16,7 @@ struct RunnerCounters {
   uint32_t tm_sent;
   uint32_t tm_retry;           // sink asked to retry: the packet is dropped and counted
   uint32_t tm_errors;
+  uint32_t tm_encode_errors;   // an encoder refused a TM packet (not sent)
 };
 
 class CycleRunner {
@@ -36,6 +37,7 @@ class CycleRunner {
   void drainStar();
   void drainGps();
   void sendTm(const CycleOutput& out);
+  void send(const uint8_t* packet, size_t length);
 
   Compensator& compensator_;
   StarSensorPort& star_;

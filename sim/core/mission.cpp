@@ -63,6 +63,7 @@ Mission loadMission(const std::string& path) {
     auto& cc = m.compensator;
     cc.max_interpolation_gap_s = c.value("max_interpolation_gap_s", cc.max_interpolation_gap_s);
     cc.max_extrapolation_s = c.value("max_extrapolation_s", cc.max_extrapolation_s);
+    cc.min_extrapolation_base_s = c.value("min_extrapolation_base_s", cc.min_extrapolation_base_s);
     cc.max_sample_age_s = c.value("max_sample_age_s", cc.max_sample_age_s);
     cc.max_future_s = c.value("max_future_s", cc.max_future_s);
     cc.gps_max_age_s = c.value("gps_max_age_s", cc.gps_max_age_s);
@@ -74,8 +75,11 @@ Mission loadMission(const std::string& path) {
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error("mission file '" + path + "': " + e.what());
   }
-  if (!(m.cycle_period_s > 0.0) || !(m.replay_lag_s >= 0.0)) {
-    throw std::runtime_error("mission file '" + path + "': cycle_period_s must be > 0, replay_lag_s >= 0");
+  // The board keeps 8 samples per head (0.8 s at 10 Hz): a cycle must run before the samples that
+  // bracket its epoch are pushed out, so the replay lag is bounded.
+  if (!(m.cycle_period_s > 0.0) || !(m.replay_lag_s >= 0.0) || !(m.replay_lag_s <= kMaxReplayLagS)) {
+    throw std::runtime_error("mission file '" + path + "': need cycle_period_s > 0 and 0 <= replay_lag_s <= " +
+                             std::to_string(kMaxReplayLagS));
   }
   return m;
 }
@@ -89,6 +93,7 @@ void saveMission(const std::string& path, const Mission& m) {
   const auto& cc = m.compensator;
   j["compensator"] = {{"max_interpolation_gap_s", cc.max_interpolation_gap_s},
                       {"max_extrapolation_s", cc.max_extrapolation_s},
+                      {"min_extrapolation_base_s", cc.min_extrapolation_base_s},
                       {"max_sample_age_s", cc.max_sample_age_s},
                       {"max_future_s", cc.max_future_s},
                       {"gps_max_age_s", cc.gps_max_age_s},

@@ -8,6 +8,9 @@
 
 namespace lfe::sim {
 
+// Largest replay lag the head history supports at 10 Hz heads (8 samples, docs/design/compensator.md).
+constexpr double kMaxReplayLagS = 0.6;
+
 struct Mission {
   CompensatorConfig compensator;
   double cycle_period_s = 0.1;      // on-board cycle: 10 Hz

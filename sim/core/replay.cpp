@@ -124,15 +124,30 @@ ReplaySummary runReplay(const ReplayOptions& opt) {
   double k = std::ceil(t_first / period);
   double next_progress = 0.01;
   CycleOutput out{};
+  auto record = [&](const CycleOutput& o) {
+    ++sum.cycles;
+    for (int b = 0; b < 16; ++b) {
+      if ((o.flags >> b) & 1u) ++sum.flag_counts[b];
+    }
+    if (csv) std::fputs(csvRow(o, opt.hex).c_str(), csv);
+  };
   while (!stream.exhausted()) {
+    double t_next = 0.0;
+    if (stream.nextTime(t_next) && t_next > k * period + opt.mission.replay_lag_s + hal::host::RecordedStream::kGapS) {
+      // A gap in the recording: jump the epochs to it. One bridge cycle just before the data, with
+      // nothing delivered, moves the board's time limits (stale / future) across the gap as the
+      // cycles it skipped would have.
+      k = std::ceil((t_next - opt.mission.replay_lag_s) / period) - 1.0;
+      ++sum.gaps_skipped;
+      stream.setHorizon(k * period + opt.mission.replay_lag_s);  // below t_next: delivers nothing
+      runner.runCycle(k * period, out);
+      record(out);
+      k += 1.0;
+    }
     const double t = k * period;
     stream.setHorizon(t + opt.mission.replay_lag_s);
     runner.runCycle(t, out);
-    ++sum.cycles;
-    for (int b = 0; b < 16; ++b) {
-      if ((out.flags >> b) & 1u) ++sum.flag_counts[b];
-    }
-    if (csv) std::fputs(csvRow(out, opt.hex).c_str(), csv);
+    record(out);
     if (opt.progress && stream.fileBytes() > 0) {
       const double frac = static_cast<double>(stream.stats().bytes_read) /
                           static_cast<double>(stream.fileBytes());
@@ -184,8 +199,10 @@ std::string formatSummary(const ReplaySummary& s) {
     }
   }
   o << (any ? "" : " none") << "\n";
-  o << "stream: bytes " << s.stream.bytes_read << ", skipped " << s.stream.bytes_skipped
-    << ", truncated tail " << s.stream.truncated_tail << "\n";
+  const bool bytes_ok = s.stream.bytes_read == s.stream.bytes_framed + s.stream.bytes_skipped;
+  o << "stream: bytes " << s.stream.bytes_read << " = framed " << s.stream.bytes_framed << " + skipped "
+    << s.stream.bytes_skipped << (bytes_ok ? "" : " (MISMATCH)") << ", truncated tail "
+    << s.stream.truncated_tail << ", gaps skipped " << s.gaps_skipped << "\n";
   o << "modes:";
   const char* modes[8] = {"none", "A", "B", "AB", "C", "AC", "BC", "ABC"};
   for (int m = 0; m < 8; ++m) {

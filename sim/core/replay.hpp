@@ -28,6 +28,7 @@ struct ReplayOptions {
 
 struct ReplaySummary {
   uint64_t cycles = 0;
+  uint64_t gaps_skipped = 0;      // recording gaps over which the epochs jumped (no rows written)
   uint64_t packets_received = 0;  // framed packets handed to the ports
   hal::host::StreamStats stream;
   CompensatorCounters counters{};

@@ -125,3 +125,44 @@ TEST(RecordedStream, MissingFileIsAnError) {
   CHECK_FALSE(s.open("/nonexistent/x.bin", err));
   CHECK(err.find("/nonexistent/x.bin") != std::string::npos);
 }
+
+// RUN-004: a far time tag confirmed by the packet after it is a gap: it waits for the horizon
+// (and the replay jumps, nextTime); a far tag with a bad CRC is not trusted: delivered at once.
+TEST(RecordedStream, GapWaitsBadCrcDoesNot) {
+  std::vector<uint8_t> bad = star(1, 9e8);
+  bad[40] ^= 0x10;  // payload flip: CRC fails, so its time tag is not used for gating
+  const std::string path = writeFile({star(0, 100.0), bad, star(0, 300.0), star(0, 300.1)});
+  lfe::hal::host::RecordedStream s;
+  std::string err;
+  CHECK(s.open(path, err));
+  s.setHorizon(100.5);
+  CHECK_EQUAL(2, drainStar(s));  // 100.0 and the untrusted one
+  double t_next = 0.0;
+  CHECK(s.nextTime(t_next));
+  DOUBLES_EQUAL(300.0, t_next, 1e-6);
+  CHECK_FALSE(s.exhausted());
+  s.setHorizon(300.2);
+  CHECK_EQUAL(2, drainStar(s));
+  CHECK(s.exhausted());
+  std::remove(path.c_str());
+}
+
+// RUN-004: a corrupted length field costs only its own packet: the framer refuses a length that
+// does not match the APID's packet size, skips to the next packet and counts every skipped byte.
+TEST(RecordedStream, CorruptLengthLosesOnePacket) {
+  std::vector<uint8_t> broken = star(0, 100.1);
+  broken[5] = 0x0F;  // length field 15 instead of 44
+  const std::string path = writeFile({star(0, 100.0), broken, star(0, 100.2), gps(100.2), star(0, 100.3)});
+  lfe::hal::host::RecordedStream s;
+  std::string err;
+  CHECK(s.open(path, err));
+  s.setHorizon(1e9);
+  CHECK_EQUAL(3, drainStar(s));
+  uint8_t buf[512];
+  size_t len = 0;
+  CHECK(s.popGps(buf, sizeof buf, len) == lfe::hal::PortStatus::Ok);
+  CHECK(s.exhausted());
+  CHECK_EQUAL(lfe::hal::kStarSampleBytes, s.stats().bytes_skipped);
+  CHECK_EQUAL(s.stats().bytes_read, s.stats().bytes_framed + s.stats().bytes_skipped);
+  std::remove(path.c_str());
+}

@@ -139,3 +139,30 @@ TEST(EndToEnd, WriterDeterministic) {
   CHECK(slurp(a + "/table-true.bin") == slurp(b + "/table-true.bin"));
   CHECK(slurp(a + "/telemetry.bin").size() == 30u * 30u * 51u + 30u * 67u);
 }
+
+// E2E-004: a recording with a 100 s gap replays across it (the epochs jump, nothing is lost), and
+// an arrival lag near the supported maximum still brackets every epoch with three heads.
+TEST(EndToEnd, GapAndLag) {
+  const std::string a = tempDir(), b = tempDir(), joined = tempDir();
+  lfe::sim::SimpleScenario s = lfe::sim::defaultSimpleScenario();
+  s.duration_s = 30.0;
+  lfe::sim::writeSimpleScenario(s, a);
+  s.t_start_s += 130.0;
+  lfe::sim::writeSimpleScenario(s, b);
+  {
+    std::ofstream f(joined + "/telemetry.bin", std::ios::binary);
+    f << slurp(a + "/telemetry.bin") << slurp(b + "/telemetry.bin");
+  }
+  lfe::sim::ReplayOptions o;
+  o.telemetry_path = joined + "/telemetry.bin";
+  o.table_path = a + "/table-true.bin";
+  o.mission.replay_lag_s = 0.55;
+  const auto sum = lfe::sim::runReplay(o);
+  CHECK_EQUAL(2u * (30u * 30u + 30u), sum.packets_received);
+  CHECK_EQUAL(sum.packets_received, accepted(sum));
+  CHECK_EQUAL(sum.packets_received, sum.counters.accepted[0] + sum.counters.accepted[1] +
+                                        sum.counters.accepted[2] + sum.counters.accepted[3]);
+  CHECK_EQUAL(1u, sum.gaps_skipped);
+  CHECK(sum.cycles < 700u);                       // ~600 cycles of data, not 1600
+  CHECK(sum.counters.cycles_by_mode[7] >= 590u);  // ABC throughout, despite the 0.55 s lag
+}
