@@ -112,7 +112,8 @@ inline double cosKernel(double hi, double lo, double z) {
 void sinCosOutside(double x_rad, double& s, double& c) {
   if (std::fabs(x_rad) < kTinyArg_rad) {  // includes +-0
     s = x_rad;
-    c = 1.0;
+    // 1 - x^2/2 in one rounding: 1 for |x| < 2^-27, 1 - 2^-53 (correctly rounded) up to 2^-26.
+    c = 1.0 - 0.5 * (x_rad * x_rad);
     return;
   }
   s = kNaN;

@@ -34,9 +34,9 @@ inline void sinCosSmall(double x_rad, double& s, double& c) {
     sinCos(x_rad, s, c);
     return;
   }
-  if (ax < 1.4901161193847656e-08) {  // 2^-26: the terms vanish; keeps sin(-0) = -0 as sinCos does
+  if (ax < 1.4901161193847656e-08) {  // 2^-26: as sinCos (keeps sin(-0) = -0)
     s = x_rad;
-    c = 1.0;
+    c = 1.0 - 0.5 * (x_rad * x_rad);  // correctly rounded: 1 - 2^-53 above 2^-27
     return;
   }
   // Taylor terms to x^7 / x^8: the first omitted term is below 2e-17 relative at 0.02 rad.

@@ -1,6 +1,8 @@
 // lfe-bench: benchmarks of the on-board code.
 //   lfe-bench step N   N compensator cycles in three-head mode, M = 8, internal and external
-//                      corrections, every check on, over decoded inputs prepared before the loop.
+//                      corrections, every check on, over decoded inputs prepared before the loop:
+//                      per cycle three samples are ingested and the epoch lies half-way between
+//                      samples, so every head is interpolated.
 // Instruction counts: run under `valgrind --tool=callgrind` for two N and take the difference
 // quotient (the preparation is the same for every N, so it cancels).
 #include <chrono>
@@ -84,13 +86,14 @@ int step(long n) {
       g.t_s += shift;
       (void)comp.ingestGps(g);
     }
-    comp.step(c.star[0].t_s + shift, out);
+    // Epoch half-way between samples: every head is interpolated, as in flight.
+    comp.step(c.star[0].t_s + shift - 0.5 * s.mission.cycle_period_s, out);
     uint64_t bits;
     std::memcpy(&bits, &out.q_j2000_from_cam.x, sizeof bits);
     checksum = (checksum * 1099511628211ull) ^ bits;
     const uint16_t want = lfe::out_flags::kAttitudeValid | lfe::out_flags::kInternalCorrected |
                           lfe::out_flags::kExternalCorrected;
-    bad += (out.flags & want) != want || out.mode != lfe::Mode::ABC;
+    bad += i > 0 && ((out.flags & want) != want || out.mode != lfe::Mode::ABC);  // cycle 0 has no earlier sample
   }
   const auto t1 = std::chrono::steady_clock::now();
   const double ns = std::chrono::duration<double, std::nano>(t1 - t0).count();

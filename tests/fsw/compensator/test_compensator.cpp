@@ -174,7 +174,7 @@ TEST(Compensator, CorrectionsApplied) {
   CHECK(errorArcsec(o, r.body(kT0 + 1.85) * R.conjugate()) < 1e-6);
   DOUBLES_EQUAL(a[1], o.internal_correction_rad[1], 1e-18);
 
-  Rig e;  // external set only, mode ABC (reference BC needs nothing; AB/AC sets absent)
+  Rig e;  // external set only, mode BC (the reference pair needs no internal set)
   install(e.comp, constTable(lfe::SetId::Ext, 0.0, 0.0, 30.0));
   e.feedAll(kT0, kT0 + 2.0, 6u);  // B and C: the reference pair itself
   e.comp.step(kT0 + 1.85, o);
@@ -243,4 +243,98 @@ TEST(Compensator, ConfigurationChecked) {
   CHECK(c.configure(cfg) == lfe::ConfigStatus::DegeneratePair);  // all heads identical
   cfg.q_body_from_sensor[0] = lfe::WireQuat{2.0, 0, 0, 0};
   CHECK(c.configure(cfg) == lfe::ConfigStatus::BadQuaternion);
+  Rig r;  // a valid installation with one non-positive limit
+  cfg = lfe::defaultCompensatorConfig();
+  for (int h = 0; h < 3; ++h) cfg.q_body_from_sensor[h] = lfe::math::toWire(r.inst[h]);
+  CHECK(c.configure(cfg) == lfe::ConfigStatus::Ok);
+  cfg.min_extrapolation_base_s = 0.0;
+  CHECK(c.configure(cfg) == lfe::ConfigStatus::BadLimit);
+  cfg = lfe::defaultCompensatorConfig();
+  for (int h = 0; h < 3; ++h) cfg.q_body_from_sensor[h] = lfe::math::toWire(r.inst[h]);
+  cfg.gps_max_age_s = std::nan("");
+  CHECK(c.configure(cfg) == lfe::ConfigStatus::BadLimit);
+}
+
+// CMP-011: flags for single head, the validity window's end (exclusive), coverage of the external
+// set, and a phase propagated from an old GPS fix.
+TEST(Compensator, MoreFlags) {
+  // Single head: flagged, corrected with its own set.
+  Rig r;
+  install(r.comp, constTable(lfe::SetId::A, 0.0, 0.0, 10.0));
+  r.feedAll(kT0, kT0 + 2.0, 1u);
+  lfe::CycleOutput o;
+  r.comp.step(kT0 + 1.85, o);
+  CHECK(o.mode == lfe::Mode::A);
+  CHECK(o.flags & lfe::out_flags::kSingleHead);
+  CHECK(o.flags & lfe::out_flags::kInternalCorrected);
+  // valid_until is exclusive: at exactly that second no correction is applied.
+  Rig w;
+  lfe::CoefficientTable t = constTable(lfe::SetId::AB, 12.0, 0.0, 0.0);
+  t.valid_until_gps_s = static_cast<uint32_t>(kT0 + 2);
+  install(w.comp, t);
+  w.feedAll(kT0 + 1.0, kT0 + 2.2, 3u);
+  w.comp.step(kT0 + 1.9, o);
+  CHECK(o.flags & lfe::out_flags::kInternalCorrected);
+  w.comp.step(kT0 + 2.0, o);
+  CHECK(o.flags & lfe::out_flags::kTableOutOfWindow);
+  CHECK_FALSE(o.flags & lfe::out_flags::kInternalCorrected);
+  // Coverage: the external set observed only on [0, 1) rad of phase; time phase u = omega0 (t - t0).
+  Rig c;
+  t = constTable(lfe::SetId::Ext, 0.0, 0.0, 20.0);
+  t.ext_cover_start_rad = 0.0;
+  t.ext_cover_length_rad = 1.0;
+  t.valid_until_gps_s = static_cast<uint32_t>(kT0 + 5000);
+  install(c.comp, t);
+  c.feedAll(kT0, kT0 + 2.0, 6u);
+  c.comp.step(kT0 + 1.85, o);  // u ~ 2e-3 rad: inside
+  CHECK(o.flags & lfe::out_flags::kExternalCorrected);
+  CHECK_FALSE(o.flags & lfe::out_flags::kExternalOutOfCoverage);
+  const double t_out = kT0 + 1.5 / t.omega0_rad_s;  // u = 1.5 rad: outside, applied but flagged
+  Rig c2;  // a fresh board (a sample 1350 s after the last epoch would be refused as future)
+  install(c2.comp, t);
+  c2.feedAll(t_out - 1.0, t_out + 0.2, 6u);
+  c2.comp.step(t_out, o);
+  CHECK(o.flags & lfe::out_flags::kExternalCorrected);
+  CHECK(o.flags & lfe::out_flags::kExternalOutOfCoverage);
+  // Phase from a GPS fix 10 s old: propagated at the fix's rate, flagged.
+  Rig g;
+  lfe::GpsFix fix{};
+  fix.t_s = kT0;
+  fix.r_ecef_m[0] = 6.868e6;
+  fix.v_ecef_m_s[2] = 7.6e3;  // polar orbit through the x axis: u = 0 at the fix
+  fix.status = lfe::gps_status::kFixValid;
+  CHECK(g.comp.ingestGps(fix) == lfe::Reject::None);
+  g.feedAll(kT0 + 9.0, kT0 + 10.2, 7u);
+  g.comp.step(kT0 + 10.0, o);
+  CHECK(o.flags & lfe::out_flags::kPhasePropagated);
+  // Hand: u_rate = |h| / |r|^2 with v_inertial = v + omega_E x r (omega_E r adds along y).
+  const double vy = 7.2921151467e-5 * 6.868e6;
+  const double rate = std::sqrt(7.6e3 * 7.6e3 + vy * vy) / 6.868e6;
+  DOUBLES_EQUAL(rate * 10.0, o.phase_rad, 1e-12);
+}
+
+// CMP-012: out-of-range inputs: a head index beyond C, non-finite times and epochs, and an
+// extrapolation base shorter than the minimum.
+TEST(Compensator, BadInputsAreValues) {
+  Rig r;
+  lfe::StarSample s{static_cast<lfe::Head>(3), 0, kT0, lfe::WireQuat{1, 0, 0, 0}, lfe::star_status::kAttitudeValid, 5};
+  CHECK(r.comp.ingestStar(s) == lfe::Reject::WrongApid);
+  CHECK_EQUAL(1u, r.comp.counters().rejected[4][static_cast<int>(lfe::Reject::WrongApid)]);
+  CHECK(r.feed(0, std::nan("")) == lfe::Reject::OutOfRange);
+  CHECK(r.feed(0, kT0) == lfe::Reject::None);  // a NaN did not poison the head's history
+  lfe::CycleOutput o;
+  r.comp.step(std::nan(""), o);
+  CHECK(o.mode == lfe::Mode::None);
+  CHECK_EQUAL(1u, r.comp.counters().cycles);
+  CHECK(r.feed(0, kT0 + 0.1) == lfe::Reject::None);  // limits untouched by the NaN epoch
+  // Two samples 10 ms apart: too short a base to extrapolate 0.2 s from (gain 20).
+  Rig e;
+  e.feed(1, kT0);
+  e.feed(1, kT0 + 0.01);
+  e.comp.step(kT0 + 0.2, o);
+  CHECK(o.mode == lfe::Mode::None);
+  e.feed(1, kT0 + 0.11);  // base 0.1 s: extrapolation allowed
+  e.comp.step(kT0 + 0.3, o);
+  CHECK(o.mode == lfe::Mode::B);
+  CHECK(o.flags & lfe::out_flags::kExtrapolated);
 }

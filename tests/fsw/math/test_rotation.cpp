@@ -1,6 +1,7 @@
 // Rotation helpers (docs/design/math.md, ROT-xxx). Expected values come from hand calculation or
 // from Eigen's AngleAxis with host libm, an implementation independent of ours.
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "math/rotation.hpp"
@@ -94,4 +95,27 @@ TEST(Rotation, BoresightAndAngle) {
   }
   const double tiny[3] = {1e-9, 0, 0};
   DOUBLES_EQUAL(1e-9, lfe::math::angleBetween(Quat::Identity(), lfe::math::datumRotation(tiny)), 1e-22);
+}
+
+// ROT-007: datumRotation's vector path evaluates exactly sinCosSmall's polynomials: the result is
+// bit-identical to composing sinCosSmall's half-angle values by hand, over the kernel's range.
+TEST(Rotation, DatumRotationMatchesSinCosSmall) {
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> d(-2.0 * lfe::math::kSmallAngleMax_rad, 2.0 * lfe::math::kSmallAngleMax_rad);
+  for (int i = 0; i < 200000; ++i) {
+    double a[3] = {d(rng), d(rng), d(rng)};
+    if (i % 7 == 0) a[i % 3] = 0.0;
+    double sz, cz, sx, cx, sy, cy;
+    lfe::math::sinCosSmall(0.5 * a[0], sz, cz);
+    lfe::math::sinCosSmall(0.5 * a[1], sx, cx);
+    lfe::math::sinCosSmall(0.5 * a[2], sy, cy);
+    const double pw = cz * cx, px = cz * sx, py = sz * sx, pz = cx * sz;
+    const double want[4] = {pw * cy - py * sy, px * cy - pz * sy, pw * sy + py * cy, pz * cy + px * sy};
+    const Quat q = lfe::math::datumRotation(a);
+    const double got[4] = {q.w(), q.x(), q.y(), q.z()};
+    for (int k = 0; k < 4; ++k) {
+      // Equal values; a zero may differ in sign only (the vector path has no -0 branch).
+      CHECK(std::memcmp(&got[k], &want[k], sizeof(double)) == 0 || (got[k] == 0.0 && want[k] == 0.0));
+    }
+  }
 }

@@ -188,8 +188,13 @@ TEST(Trig, SinCosSpecialValues) {
   for (double x : tiny) {
     sinCos(x, s, c);
     CHECK(sameBits(s, x));
-    CHECK(sameBits(c, 1.0));
+    // cos x = 1 - x^2/2 + ..., correctly rounded from long double: 1, except 1 - 2^-53 for
+    // 2^-26.5 < |x| < 2^-26 (here -1.4e-8).
+    const long double xl = x;
+    CHECK(sameBits(c, static_cast<double>(1.0L - 0.5L * xl * xl)));
   }
+  sinCos(-1.4e-8, s, c);
+  CHECK(sameBits(c, std::nextafter(1.0, 0.0)));  // hand: 0.5 * 1.96e-16 > 2^-54
   // Multiples of the double nearest pi/2 (products exact for k = 1, 2, 4), against sinl/cosl.
   const double half_pi_multiples[] = {lfe::math::kHalfPi, lfe::math::kPi, 3.0 * lfe::math::kHalfPi,
                                       lfe::math::kTwoPi, -lfe::math::kHalfPi, -lfe::math::kPi};
