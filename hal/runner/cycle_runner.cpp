@@ -33,11 +33,13 @@ CycleRunner::CycleRunner(Compensator& compensator, StarSensorPort& star, GpsPort
       counters_(),
       buf_() {}
 
-void CycleRunner::drainStar() {
+// One port's drain, bounded per cycle. handle(buf, len) decodes and hands the packet on.
+template <typename Port, typename Handle>
+void CycleRunner::drain(Port& port, Handle handle) {
   for (int i = 0; i < kMaxPacketsPerPort; ++i) {
     size_t len = 0;
-    const PortStatus st = star_.receive(buf_, sizeof buf_, len);
-    len = len < sizeof buf_ ? len : sizeof buf_;  // a driver must not claim more than it got room for
+    const PortStatus st = port.receive(buf_, sizeof buf_, len);
+    len = len < sizeof buf_ ? len : sizeof buf_;  // a driver must not claim more than it had room for
     if (st == PortStatus::Empty) {
       return;
     }
@@ -45,38 +47,33 @@ void CycleRunner::drainStar() {
       ++counters_.port_errors;
       return;
     }
-    StarSample sample{};
-    const Reject r = decodeStarSample(buf_, len, sample);
-    if (r == Reject::None) {
-      (void)compensator_.ingestStar(sample);
-    } else {
-      compensator_.countRejected(starSourceOf(buf_, len), r);
-    }
+    handle(buf_, len);
   }
   ++counters_.drain_limit_hits;
 }
 
+void CycleRunner::drainStar() {
+  drain(star_, [this](const uint8_t* buf, size_t len) {
+    StarSample sample{};
+    const Reject r = decodeStarSample(buf, len, sample);
+    if (r == Reject::None) {
+      (void)compensator_.ingestStar(sample);
+    } else {
+      compensator_.countRejected(starSourceOf(buf, len), r);
+    }
+  });
+}
+
 void CycleRunner::drainGps() {
-  for (int i = 0; i < kMaxPacketsPerPort; ++i) {
-    size_t len = 0;
-    const PortStatus st = gps_.receive(buf_, sizeof buf_, len);
-    len = len < sizeof buf_ ? len : sizeof buf_;
-    if (st == PortStatus::Empty) {
-      return;
-    }
-    if (st == PortStatus::Error) {
-      ++counters_.port_errors;
-      return;
-    }
+  drain(gps_, [this](const uint8_t* buf, size_t len) {
     GpsFix fix{};
-    const Reject r = decodeGpsFix(buf_, len, fix);
+    const Reject r = decodeGpsFix(buf, len, fix);
     if (r == Reject::None) {
       (void)compensator_.ingestGps(fix);
     } else {
       compensator_.countRejected(Source::Gps, r);
     }
-  }
-  ++counters_.drain_limit_hits;
+  });
 }
 
 void CycleRunner::sendTm(const CycleOutput& out) {

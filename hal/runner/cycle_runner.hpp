@@ -34,6 +34,8 @@ class CycleRunner {
   const RunnerCounters& counters() const { return counters_; }
 
  private:
+  template <typename Port, typename Handle>
+  void drain(Port& port, Handle handle);
   void drainStar();
   void drainGps();
   void sendTm(const CycleOutput& out);

@@ -75,16 +75,19 @@ struct Prepared {
   int current = 0;
 };
 
+// Serves the prepared packets of the current cycle, allocation-free.
+lfe::hal::PortStatus serve(Prepared& p, uint8_t* buf, size_t cap, size_t& len) {
+  if (p.next >= p.cycle.size() || p.cycle[p.next] > p.current) return lfe::hal::PortStatus::Empty;
+  len = p.length[p.next] < cap ? p.length[p.next] : cap;
+  std::memcpy(buf, p.bytes.data() + p.offset[p.next], len);
+  ++p.next;
+  return lfe::hal::PortStatus::Ok;
+}
+
 class StarPort final : public lfe::hal::StarSensorPort {
  public:
   explicit StarPort(Prepared& p) : p_(p) {}
-  lfe::hal::PortStatus receive(uint8_t* buf, size_t cap, size_t& len) override {
-    if (p_.next >= p_.cycle.size() || p_.cycle[p_.next] > p_.current) return lfe::hal::PortStatus::Empty;
-    len = p_.length[p_.next] < cap ? p_.length[p_.next] : cap;
-    std::memcpy(buf, p_.bytes.data() + p_.offset[p_.next], len);
-    ++p_.next;
-    return lfe::hal::PortStatus::Ok;
-  }
+  lfe::hal::PortStatus receive(uint8_t* buf, size_t cap, size_t& len) override { return serve(p_, buf, cap, len); }
 
  private:
   Prepared& p_;
@@ -93,13 +96,7 @@ class StarPort final : public lfe::hal::StarSensorPort {
 class GpsPortImpl final : public lfe::hal::GpsPort {
  public:
   explicit GpsPortImpl(Prepared& p) : p_(p) {}
-  lfe::hal::PortStatus receive(uint8_t* buf, size_t cap, size_t& len) override {
-    if (p_.next >= p_.cycle.size() || p_.cycle[p_.next] > p_.current) return lfe::hal::PortStatus::Empty;
-    len = p_.length[p_.next] < cap ? p_.length[p_.next] : cap;
-    std::memcpy(buf, p_.bytes.data() + p_.offset[p_.next], len);
-    ++p_.next;
-    return lfe::hal::PortStatus::Ok;
-  }
+  lfe::hal::PortStatus receive(uint8_t* buf, size_t cap, size_t& len) override { return serve(p_, buf, cap, len); }
 
  private:
   Prepared& p_;
