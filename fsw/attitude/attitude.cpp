@@ -88,7 +88,7 @@ bool pairAttitude(const Vec3& b1_j2000, const Vec3& b2_j2000, const PairGeometry
   // R_j2000_from_pair maps the body-frame basis onto the measured one:
   //   R [u v w]_body = [u v w]_j2000  =>  q = q([u v w]_j2000) * conj(q([u v w]_body)).
   // Both factors are unit to rounding (an orthonormal basis, a normalised constant): no
-  // normalisation here; the consumers (fusion, output) normalise once.
+  // normalisation here; fusion normalises, and the compensator normalises its output once.
   out.q_j2000_from_pair = quatOfBasis(b) * geometry.q_basis_from_body;
   // angle = 2 atan(nd / ns): the deviation from nominal by the angle-difference formula, so that
   // a few arcseconds are not computed as the difference of two angles near 1 rad.

@@ -457,9 +457,9 @@ void Compensator::step(double t_s, CycleOutput& out) {
       flags |= out_flags::kSingleHead;
     }
   }
-  if (q_j2000_from_cam.w() < 0.0) {
-    q_j2000_from_cam.coeffs() = -q_j2000_from_cam.coeffs();  // one sign on the wire: w >= 0
-  }
+  // Unit to the last bit on the wire, one sign (w >= 0).
+  const double inv = (q_j2000_from_cam.w() < 0.0 ? -1.0 : 1.0) / q_j2000_from_cam.norm();
+  q_j2000_from_cam.coeffs() *= inv;
   out.q_j2000_from_cam = math::toWire(q_j2000_from_cam);
   out.flags = flags;
 

@@ -24,10 +24,11 @@ inline WireQuat toWire(const Quat& q) { return WireQuat{q.w(), q.x(), q.y(), q.z
 
 // q_target_from_source for datum angles [yaw, roll, pitch] in rad. A valid table bounds every
 // angle to 1 degree (table.hpp kMaxAxisSumArcsec), so the half-angles stay below 0.0088 rad, inside
-// the sinCosSmall kernel's range; the three half-angle sines and cosines are then evaluated with
-// that kernel's polynomials as the lanes of one GCC vector (lane-wise IEEE: SSE2 on x86-64, the
-// same scalar operations in the same order elsewhere). Larger angles take the scalar path
-// (sinCosSmall, which falls back to sinCos): exact either way. Inline: three run every cycle.
+// the sinCosSmall kernel's range; the half-angle sines and cosines are then evaluated with that
+// kernel's polynomials, yaw and roll as the two lanes of a GCC vector (lane-wise IEEE: SSE2 on
+// x86-64, the same scalar operations in the same order elsewhere) and pitch as a scalar. Larger
+// angles take the scalar path (sinCosSmall, which falls back to sinCos). Bit-identical to
+// sinCosSmall but for the sign of a zero (ROT-007). Inline: up to four run every cycle.
 typedef double Lanes2 __attribute__((vector_size(16)));
 
 inline Quat datumRotation(const double angles_rad[3]) {

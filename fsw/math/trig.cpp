@@ -15,8 +15,9 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Below 2^-26, sin x = x and cos x = 1 are the correctly rounded results (x^2/6 < 2^-54.5), and
-// returning x keeps the sign of -0 (the polynomial path would turn -0 into +0).
+// Below 2^-26, sin x = x is the correctly rounded result (x^2/6 < 2^-54.5), and returning x keeps
+// the sign of -0 (the polynomial path would turn -0 into +0); cos x = 1 - x^2/2 in one rounding
+// is correctly rounded there (1 up to 2^-26.5, 1 - 2^-53 above).
 constexpr double kTinyArg_rad = 1.4901161193847656e-08;  // 2^-26
 
 // ---- Argument reduction x = k pi/2 + r (Cody-Waite) --------------------------------------------

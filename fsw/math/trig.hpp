@@ -26,7 +26,8 @@ double cosine(double x_rad);
 
 // s = sin(x), c = cos(x) for |x| <= kSmallAngleMax_rad by a short Taylor kernel (no argument
 // reduction); any other x (including NaN) falls back to sinCos, so the result is always defined.
-// Inline: it runs for every datum angle of every cycle. For |x| < 2^-26 the result is (x, 1),
+// Inline: it runs for every datum angle of every cycle. For |x| < 2^-26 the result is
+// (x, 1 - x^2/2 rounded once),
 // exactly as sinCos gives (signed zero included).
 inline void sinCosSmall(double x_rad, double& s, double& c) {
   const double ax = x_rad < 0.0 ? -x_rad : x_rad;
@@ -36,7 +37,7 @@ inline void sinCosSmall(double x_rad, double& s, double& c) {
   }
   if (ax < 1.4901161193847656e-08) {  // 2^-26: as sinCos (keeps sin(-0) = -0)
     s = x_rad;
-    c = 1.0 - 0.5 * (x_rad * x_rad);  // correctly rounded: 1 - 2^-53 above 2^-27
+    c = 1.0 - 0.5 * (x_rad * x_rad);  // correctly rounded: 1 - 2^-53 above 2^-26.5
     return;
   }
   // Taylor terms to x^7 / x^8: the first omitted term is below 2e-17 relative at 0.02 rad.

@@ -1,5 +1,5 @@
 // Fourier model evaluation (docs/design/model.md). Plain loops over fixed arrays: the model is
-// evaluated for up to three datum sets per cycle, so it is kept free of Eigen and of branches
+// evaluated for up to four datum sets per cycle, so it is kept free of Eigen and of branches
 // inside the sums.
 #include "model/fourier.hpp"
 
