@@ -16,12 +16,18 @@ inline bool bit(unsigned mask, int i) { return ((mask >> i) & 1u) != 0u; }
 
 // Normalised linear interpolation (and, for alpha > 1, extrapolation) between unit quaternions.
 // Over one sample interval the rotation is ~1e-4 rad, where this equals slerp to ~1e-13 rad.
-Quat nlerp(const Quat& q0, const Quat& q1, double alpha) {
-  const double sign = q0.coeffs().dot(q1.coeffs()) < 0.0 ? -1.0 : 1.0;
-  Quat q;
-  q.coeffs() = (1.0 - alpha) * q0.coeffs() + (sign * alpha) * q1.coeffs();
-  q.normalize();
-  return q;
+// Written out on scalars (it runs for every head of every cycle); normalised by one square root
+// and one division.
+inline Quat nlerp(const Quat& q0, const Quat& q1, double alpha) {
+  const double dot = q0.w() * q1.w() + q0.x() * q1.x() + q0.y() * q1.y() + q0.z() * q1.z();
+  const double a0 = 1.0 - alpha;
+  const double a1 = dot < 0.0 ? -alpha : alpha;
+  const double w = a0 * q0.w() + a1 * q1.w();
+  const double x = a0 * q0.x() + a1 * q1.x();
+  const double y = a0 * q0.y() + a1 * q1.y();
+  const double z = a0 * q0.z() + a1 * q1.z();
+  const double inv = 1.0 / std::sqrt(w * w + x * x + y * y + z * z);
+  return Quat(w * inv, x * inv, y * inv, z * inv);
 }
 
 // The datum set a mode or pair needs.
@@ -216,9 +222,10 @@ bool Compensator::alignHead(int head, double t_s, Quat& q_out, bool& extrapolate
   const Quat* q = hist.quats();
   const unsigned n = hist.n;
   extrapolated = false;
-  unsigned i = 0u;  // first sample not before the epoch
-  while (i < n && t[i] < t_s) {
-    ++i;
+  unsigned i = n;  // first sample not before the epoch; searched from the newest, since only the
+                   // few samples received after the epoch lie above it
+  while (i > 0u && !(t[i - 1u] < t_s)) {
+    --i;
   }
   unsigned i0, i1;  // the two samples to blend
   if (i < n) {
