@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include <Eigen/Geometry>
+#include "math/rotation.hpp"
 
 namespace lfe::sim {
 namespace {
@@ -34,7 +34,7 @@ CompareResult compareToTruth(const std::string& truth_csv, const std::string& re
   while (std::getline(tf, line)) {
     const auto c = split(line);
     if (c.size() < 10) throw std::runtime_error("malformed truth row in '" + truth_csv + "'");
-    truth[key(c[0])] = Eigen::Quaterniond(std::stod(c[6]), std::stod(c[7]), std::stod(c[8]), std::stod(c[9]));
+    truth[key(c[0])] = lfe::math::toEigen(lfe::WireQuat{std::stod(c[6]), std::stod(c[7]), std::stod(c[8]), std::stod(c[9])});
   }
   std::ifstream rf(replay_csv);
   if (!rf) throw std::runtime_error("cannot open replay '" + replay_csv + "'");
@@ -53,7 +53,7 @@ CompareResult compareToTruth(const std::string& truth_csv, const std::string& re
     const unsigned flags = static_cast<unsigned>(std::stoul(c[6], nullptr, 16));
     if ((flags & 1u) == 0u) continue;
     const int mode = std::stoi(c[5]) & 7;
-    const Eigen::Quaterniond q(std::stod(c[1]), std::stod(c[2]), std::stod(c[3]), std::stod(c[4]));
+    const Eigen::Quaterniond q = lfe::math::toEigen(lfe::WireQuat{std::stod(c[1]), std::stod(c[2]), std::stod(c[3]), std::stod(c[4])});
     const Eigen::Quaterniond d = it->second.conjugate() * q;
     const double angle = 2.0 * std::atan2(d.vec().norm(), std::fabs(d.w())) * 648000.0 / M_PI;
     ++r.valid;
