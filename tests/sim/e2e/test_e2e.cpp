@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <random>
 #include <string>
 
 #include "attitude/attitude.hpp"
@@ -165,4 +166,45 @@ TEST(EndToEnd, GapAndLag) {
   CHECK_EQUAL(1u, sum.gaps_skipped);
   CHECK(sum.cycles < 700u);                       // ~600 cycles of data, not 1600
   CHECK(sum.counters.cycles_by_mode[7] >= 590u);  // ABC throughout, despite the 0.55 s lag
+}
+
+// E2E-005: a recording damaged at random (bit flips, inserted and deleted bytes, truncation)
+// still replays to its end without a crash, and every packet and byte is accounted for:
+// received = accepted + rejected, bytes read = framed + skipped.
+TEST(EndToEnd, DamagedRecordingAccounted) {
+  const std::string dir = tempDir();
+  lfe::sim::SimpleScenario s = lfe::sim::defaultSimpleScenario();
+  s.duration_s = 60.0;
+  lfe::sim::writeSimpleScenario(s, dir);
+  std::string bytes = slurp(dir + "/telemetry.bin");
+  std::mt19937_64 rng(20261212);
+  for (int i = 0; i < 300; ++i) {
+    const size_t at = rng() % bytes.size();
+    switch (rng() % 3) {
+      case 0: bytes[at] = static_cast<char>(bytes[at] ^ (1 << (rng() % 8))); break;
+      case 1: bytes.insert(at, 1, static_cast<char>(rng())); break;
+      default: bytes.erase(at, 1); break;
+    }
+  }
+  bytes.resize(bytes.size() - 17);  // a cut last packet
+  {
+    std::ofstream f(dir + "/damaged.bin", std::ios::binary);
+    f << bytes;
+  }
+  lfe::sim::ReplayOptions o;
+  o.telemetry_path = dir + "/damaged.bin";
+  o.table_path = dir + "/table-true.bin";
+  o.mission = lfe::sim::loadMission(dir + "/mission.json");
+  const auto sum = lfe::sim::runReplay(o);
+  std::printf("\nE2E-005 damaged: %llu packets framed, %llu bytes skipped, %llu accepted, %llu cycles\n",
+              static_cast<unsigned long long>(sum.packets_received),
+              static_cast<unsigned long long>(sum.stream.bytes_skipped),
+              static_cast<unsigned long long>(sum.counters.accepted[0] + sum.counters.accepted[1] +
+                                              sum.counters.accepted[2] + sum.counters.accepted[3]),
+              static_cast<unsigned long long>(sum.cycles));
+  CHECK_EQUAL(sum.packets_received, accepted(sum));
+  CHECK_EQUAL(sum.stream.bytes_read, sum.stream.bytes_framed + sum.stream.bytes_skipped);
+  CHECK_EQUAL(static_cast<uint64_t>(bytes.size()), sum.stream.bytes_read);
+  CHECK(sum.packets_received > 1500u);  // most of the 1,860 packets survive 300 hits
+  CHECK(sum.cycles > 550u && sum.cycles < 700u);
 }
