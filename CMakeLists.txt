@@ -3,7 +3,10 @@ project(lfe VERSION 0.1.0 LANGUAGES CXX)
 
 # The on-board component (fsw/, hal/) is always built. Host tools and tests need
 # host libraries (CLI11, nlohmann-json, CppUTest); cross builds switch them off.
-option(LFE_BUILD_HOST "Build host tools (sim/), benchmarks and tests" ON)
+option(LFE_BUILD_HOST "Build host tools (sim/) and benchmarks" ON)
+option(LFE_BUILD_TESTS "Build the CppUTest runners and checks (needs CppUTest for this target)" ON)
+# Platform settings of a cross target (flags, not compilers): toolchain/platform/<name>.cmake.
+set(LFE_PLATFORM "" CACHE STRING "Target platform file in toolchain/platform (empty: host)")
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -21,12 +24,17 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # Flight-code rules as compile options (the platform part; toolchain files name compilers only).
 include(cmake/FlightOptions.cmake)
+if(LFE_PLATFORM)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/toolchain/platform/${LFE_PLATFORM}.cmake)
+endif()
 
 add_subdirectory(fsw)
 add_subdirectory(hal)
 
 if(LFE_BUILD_HOST)
-  enable_testing()
   add_subdirectory(sim)
-  add_subdirectory(tests)
+  if(LFE_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+  endif()
 endif()

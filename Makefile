@@ -1,5 +1,5 @@
 # Thin wrapper: the build is CMake (CMakePresets.json). Both targets install what they need.
-.PHONY: all deps build test demo clean
+.PHONY: all deps target-deps build test target-test demo clean
 
 PRESET ?= host
 BUILD_DIR := build/host
@@ -15,6 +15,13 @@ build: deps
 
 test: build
 	@./tests/run.sh $(BUILD_DIR)
+
+target-deps:
+	@./toolchain/install-target-deps.sh
+
+# Flight targets under emulation: golden replay bit for bit on Cortex-M7 and PowerPC 750.
+target-test: deps target-deps
+	@./tests/targets/run.sh
 
 demo: build
 	@./sim/scripts/demo.sh $(BUILD_DIR) build/demo

@@ -8,7 +8,7 @@ if(LFE_SCOPE STREQUAL "PUBLIC")
   target_compile_options(lfe_sim_core PRIVATE -Wall -Wextra -Werror)
 endif()
 
-add_executable(lfe-sim lfe_sim/main.cpp)
+add_executable(lfe-sim lfe_sim/main.cpp ${LFE_TARGET_STARTUP})
 target_link_libraries(lfe-sim PRIVATE lfe_sim_core)
 target_compile_options(lfe-sim PRIVATE -Wall -Wextra -Werror)
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "math/rotation.hpp"
+#include "math/trig.hpp"
 
 namespace lfe::sim {
 namespace {
@@ -55,7 +56,7 @@ CompareResult compareToTruth(const std::string& truth_csv, const std::string& re
     const int mode = std::stoi(c[5]) & 7;
     const Eigen::Quaterniond q = lfe::math::toEigen(lfe::WireQuat{std::stod(c[1]), std::stod(c[2]), std::stod(c[3]), std::stod(c[4])});
     const Eigen::Quaterniond d = it->second.conjugate() * q;
-    const double angle = 2.0 * std::atan2(d.vec().norm(), std::fabs(d.w())) * 648000.0 / M_PI;
+    const double angle = 2.0 * std::atan2(d.vec().norm(), std::fabs(d.w())) * 648000.0 / lfe::math::kPi;
     ++r.valid;
     sum2 += angle * angle;
     sum2_mode[mode] += angle * angle;

@@ -7,16 +7,21 @@
 #include <nlohmann/json.hpp>
 
 #include "math/rotation.hpp"
+#include "math/trig.hpp"
 
 namespace lfe::sim {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
-constexpr double kArcsec = M_PI / 648000.0;
+constexpr double kDeg = math::kPi / 180.0;
+constexpr double kArcsec = math::kPi / 648000.0;
 const char* const kHeadNames[3] = {"A", "B", "C"};
 
+// Rotation about a unit axis with fsw's own sin/cos: the mission defaults come out bit-identical on
+// every host (glibc's sin differs from newlib's, and raises SIGILL under qemu-ppc).
 Quat axisAngle(const Eigen::Vector3d& axis, double angle_rad) {
-  return Quat(Eigen::AngleAxisd(angle_rad, axis));
+  double s = 0.0, c = 0.0;
+  math::sinCos(0.5 * angle_rad, s, c);
+  return Quat(c, s * axis.x(), s * axis.y(), s * axis.z());
 }
 
 }  // namespace

@@ -10,12 +10,13 @@
 #include <stdexcept>
 
 #include "codec/packets.hpp"
+#include "model/fourier.hpp"
 #include "table/table.hpp"
 
 namespace lfe::sim {
 namespace {
 
-constexpr double kRadToArcsec = 648000.0 / M_PI;
+constexpr double kRadToArcsec = 1.0 / kRadPerArcsec;
 
 const char* const kFlagNames[16] = {"attitude_valid", "internal_corrected", "external_corrected",
                                     "extrapolated", "degraded", "single_head", "no_table",

@@ -12,11 +12,12 @@
 #include "codec/cuc.hpp"
 #include "codec/packets.hpp"
 #include "math/rotation.hpp"
+#include "math/trig.hpp"
 
 namespace lfe::sim {
 namespace {
 
-constexpr double kPi = M_PI;
+constexpr double kPi = math::kPi;
 constexpr double kDeg = kPi / 180.0;
 constexpr double kArcsec = kPi / 648000.0;
 constexpr double kMu = 3.986004418e14;           // [m^3/s^2] WGS84 GM

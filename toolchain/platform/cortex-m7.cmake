@@ -1,0 +1,21 @@
+# Platform settings for the Cortex-M7 target (flags only; compilers: toolchain/cortex-m7.cmake).
+#   -mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard   the M7 with its double-precision FPU
+#   rdimon.specs          newlib with semihosting: stdio and the command line reach the host
+#   mps2-an500.ld         the board's memory map; startup.cpp enables the FPU before newlib's
+#                         start (newlib's own does not), from the vector table at address 0
+# -ffp-contract=off comes from cmake/FlightOptions.cmake: GCC fuses multiply-adds on ARMv7E-M by
+# default, which would change the results' last bits.
+add_compile_options(-mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard -mthumb)
+add_link_options(-mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard -mthumb --specs=rdimon.specs
+  -T${CMAKE_CURRENT_LIST_DIR}/../m7/mps2-an500.ld -Wl,--gc-sections)
+set(LFE_TARGET_STARTUP ${CMAKE_CURRENT_LIST_DIR}/../m7/startup.cpp)
+
+# Header-only host libraries of the replay tool (CLI11, nlohmann-json) live in /usr/include, which
+# the bare-metal compiler must not search (glibc's headers are there too): link just those two.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/header-only)
+foreach(dir CLI nlohmann)
+  if(NOT EXISTS ${CMAKE_BINARY_DIR}/header-only/${dir})
+    file(CREATE_LINK /usr/include/${dir} ${CMAKE_BINARY_DIR}/header-only/${dir} SYMBOLIC)
+  endif()
+endforeach()
+include_directories(SYSTEM ${CMAKE_BINARY_DIR}/header-only)

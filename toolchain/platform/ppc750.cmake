@@ -1,0 +1,7 @@
+# Platform settings for the PowerPC 750 target (flags only; compilers: toolchain/ppc750-linux.cmake).
+#   -mcpu=750          the RAD750's core (hardware double FPU)
+#   -static            one self-contained binary for qemu-ppc, no target sysroot needed at run time
+# -ffp-contract=off comes from cmake/FlightOptions.cmake: GCC fuses multiply-adds on PowerPC by
+# default, which would change the results' last bits.
+add_compile_options(-mcpu=750)
+add_link_options(-static)
