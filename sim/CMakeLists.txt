@@ -12,6 +12,6 @@ add_executable(lfe-sim lfe_sim/main.cpp ${LFE_TARGET_STARTUP})
 target_link_libraries(lfe-sim PRIVATE lfe_sim_core)
 target_compile_options(lfe-sim PRIVATE -Wall -Wextra -Werror)
 
-add_executable(lfe-bench bench/lfe_bench.cpp)
+add_executable(lfe-bench bench/lfe_bench.cpp ${LFE_TARGET_STARTUP})
 target_link_libraries(lfe-bench PRIVATE lfe_sim_core)
 target_compile_options(lfe-bench PRIVATE -Wall -Wextra -Werror)

@@ -1,29 +1,63 @@
 # CppUTest runners: one per unit folder (tests/<area>/<unit>/*.cpp -> test_<area>_<unit>).
 # CppUTest comes through pkg-config: Debian's CMake package file for it is broken.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CPPUTEST REQUIRED IMPORTED_TARGET cpputest)
+# Cross targets: CppUTest built for the target from Debian's source package (tests/targets/run.sh)
+# under LFE_CPPUTEST_PREFIX; only the on-board units' runners are built (fsw/*, hal/codec), run
+# through CMAKE_CROSSCOMPILING_EMULATOR (qemu).
+set(LFE_CPPUTEST_PREFIX "" CACHE PATH "CppUTest built for a cross target (empty: the host's, via pkg-config)")
+if(LFE_CPPUTEST_PREFIX)
+  add_library(lfe_cpputest INTERFACE)
+  target_include_directories(lfe_cpputest INTERFACE ${LFE_CPPUTEST_PREFIX}/include)
+  target_link_libraries(lfe_cpputest INTERFACE ${LFE_CPPUTEST_PREFIX}/lib/libCppUTest.a)
+  set(LFE_CPPUTEST lfe_cpputest)
+  set(LFE_TEST_AREAS fsw hal)
+  set(LFE_TEST_HOST_ONLY hal/host hal/runner)  # need host libraries (files, the mission config)
+else()
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(CPPUTEST REQUIRED IMPORTED_TARGET cpputest)
+  set(LFE_CPPUTEST PkgConfig::CPPUTEST)
+  set(LFE_TEST_AREAS fsw hal sim)
+  set(LFE_TEST_HOST_ONLY "")
+endif()
 
 set(LFE_SOURCE_DIR ${PROJECT_SOURCE_DIR})
+# The ICD pages, for the test that decodes their example dumps (no directory listing on targets).
+file(GLOB lfe_icd_pages CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/docs/icd ${PROJECT_SOURCE_DIR}/docs/icd/*.md)
+list(SORT lfe_icd_pages)
+list(JOIN lfe_icd_pages "," LFE_ICD_PAGES)
 set(LFE_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 function(lfe_add_runner area unit)
+  if("${area}/${unit}" IN_LIST LFE_TEST_HOST_ONLY)
+    return()
+  endif()
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/${unit}/*.cpp)
+  # A platform may leave out test files it cannot build (toolchain/platform/*.cmake says why).
+  foreach(excluded IN LISTS LFE_TARGET_TEST_EXCLUDE)
+    list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/${excluded})
+  endforeach()
   if(NOT sources)
     return()
   endif()
   set(target test_${area}_${unit})
-  add_executable(${target} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/main.cpp)
+  add_executable(${target} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/main.cpp ${LFE_TARGET_STARTUP}
+                           ${LFE_TARGET_TEST_SUPPORT})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${target} PRIVATE lfe_sim_core lfe_hal_host lfe_hal lfe_fsw PkgConfig::CPPUTEST)
+  set_target_properties(${target} PROPERTIES CXX_EXTENSIONS ON)  # M_PI in tests on newlib too
+  if(LFE_CPPUTEST_PREFIX)
+    target_link_libraries(${target} PRIVATE lfe_hal lfe_fsw ${LFE_CPPUTEST})
+  else()
+    target_link_libraries(${target} PRIVATE lfe_sim_core lfe_hal_host lfe_hal lfe_fsw ${LFE_CPPUTEST})
+  endif()
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
   target_compile_definitions(${target} PRIVATE
     LFE_SOURCE_DIR="${LFE_SOURCE_DIR}"
     LFE_TEST_DATA_DIR="${LFE_TEST_DATA_DIR}"
-    LFE_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+    LFE_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+    LFE_ICD_PAGES="${LFE_ICD_PAGES}")
   add_test(NAME ${area}.${unit} COMMAND ${target})
 endfunction()
 
-foreach(area fsw hal sim)
+foreach(area IN LISTS LFE_TEST_AREAS)
   file(GLOB units LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/${area}
        ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*)
   foreach(unit IN LISTS units)
@@ -34,4 +68,6 @@ foreach(area fsw hal sim)
 endforeach()
 
 # Non-CppUTest checks (heap counting, symbol audit, golden replay) are added below as they exist.
-include(${CMAKE_CURRENT_SOURCE_DIR}/checks.cmake OPTIONAL)
+if(NOT LFE_CPPUTEST_PREFIX)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/checks.cmake)
+endif()

@@ -7,6 +7,7 @@ PACKAGES=(
   qemu-system-arm                                                           # mps2-an500 board
   g++-powerpc-linux-gnu                                                     # PowerPC 750, static
   qemu-user                                                                 # qemu-ppc
+  dpkg-dev                                                                  # apt-get source (CppUTest for the targets)
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -98,7 +98,7 @@ int step(long n) {
   const auto t1 = std::chrono::steady_clock::now();
   const double ns = std::chrono::duration<double, std::nano>(t1 - t0).count();
   std::printf("cycles=%ld checksum=%016" PRIx64 " not_fully_corrected=%u ns_per_cycle=%.1f\n", n, checksum,
-              bad, n > 0 ? ns / static_cast<double>(n) : 0.0);
+              static_cast<unsigned>(bad), n > 0 ? ns / static_cast<double>(n) : 0.0);
   return bad == 0 ? 0 : 2;
 }
 

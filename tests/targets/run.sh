@@ -1,51 +1,98 @@
 #!/usr/bin/env bash
-# make target-test: builds the on-board libraries and the replay tool for each flight target,
-# replays the golden recording on the emulated processor and compares its outputs bit for bit
-# with the host's reviewed copies (tests/golden: CSV of doubles as hex, TM stream hash, summary).
-# Writes build/targets/report.json (sizes of lfe_fsw + lfe_hal, golden result per target).
+# make target-test: the flight targets under emulation. For each target (cortex-m7 on
+# qemu-system-arm mps2-an500, ppc750 on qemu-ppc):
+#   1. CppUTest for the target, built from Debian's source package (toolchain/cpputest-for-target.sh)
+#   2. lfe_fsw, lfe_hal, their CppUTest runners and the replay tool, cross-compiled (-O2) and the
+#      runners run under qemu through CTest
+#   3. the golden recording replayed on the emulated processor, CSV / TM stream / summary compared
+#      bit for bit with the host's reviewed copies in tests/golden
+#   4. budgets at -Os: text/data/bss, worst-case stack of the cycle and of table installation,
+#      symbol audit (tests/targets/budgets.py)
+# and writes build/targets/report.json. Prints "N passed, M failed" (one check per step/target).
 set -uo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$root"
-golden=tests/golden
 out=build/targets
+golden=tests/golden
 mkdir -p "$out"
 pass=0; fail=0
-json="{"
-run_target() {  # name size-tool emulator-command-prefix...
-  local name=$1 size=$2; shift 2
-  local dir="$out/$name" res="$out/$name/golden"
-  echo "== $name"
-  if ! { cmake --preset "$name" >"$out/$name.configure.log" 2>&1 && cmake --build --preset "$name" >"$out/$name.build.log" 2>&1; }; then
-    echo "   build FAILED (see $out/$name.build.log)"; fail=$((fail + 1)); return
-  fi
+note() { if "$@"; then pass=$((pass + 1)); return 0; else fail=$((fail + 1)); return 1; fi; }
+declare -A tests_ok golden_ok
+
+run_tests() {  # target dir
+  local target=$1 dir=$2
+  ctest --test-dir "$dir" --output-on-failure -V >"$dir/ctest.log" 2>&1
+  local rc=$?
+  grep -E '^[0-9]+: (OK \(|Errors \()' "$dir/ctest.log" | sed -E 's/^[0-9]+: /   /'
+  grep -E '^[0-9]+% tests passed' "$dir/ctest.log" | sed 's/^/   /'
+  return $rc
+}
+
+run_golden() {  # target dir
+  local target=$1 dir=$2 res="$2/golden"
   mkdir -p "$res"
   local args=(replay --quiet --hex --telemetry "$golden/telemetry.bin" --table "$golden/table.bin"
               --mission "$golden/mission.json" --out "$res/replay.hex.csv" --tm "$res/tm.bin")
-  local ok=true
-  if [ "$name" = cortex-m7 ]; then
+  if [ "$target" = cortex-m7 ]; then
     local semi="enable=on,target=native,arg=lfe-sim"
     for a in "${args[@]}"; do semi="$semi,arg=$a"; done
     timeout 600 qemu-system-arm -M mps2-an500 -nographic -monitor none -serial none \
-      -semihosting-config "$semi" -kernel "$dir/bin/lfe-sim" 2>"$res/summary.txt" || ok=false
+      -semihosting-config "$semi" -kernel "$dir/bin/lfe-sim" 2>"$res/summary.txt"
   else
-    timeout 600 "$@" "$dir/bin/lfe-sim" "${args[@]}" 2>"$res/summary.txt" || ok=false
+    timeout 600 qemu-ppc "$dir/bin/lfe-sim" "${args[@]}" 2>"$res/summary.txt"
   fi
-  cmp -s "$res/replay.hex.csv" "$golden/replay.hex.csv" || ok=false
-  [ "$(sha256sum <"$res/tm.bin" 2>/dev/null | cut -d' ' -f1)" = "$(cut -d' ' -f1 "$golden/tm.sha256")" ] || ok=false
-  cmp -s "$res/summary.txt" "$golden/summary.txt" || ok=false
-  read -r text data bss < <("$size" -t "$dir/lib/liblfe_fsw.a" "$dir/lib/liblfe_hal.a" | tail -1 | awk '{print $1, $2, $3}')
-  if $ok; then
-    echo "   golden replay bit-identical to the host (CSV, TM stream, summary)"; pass=$((pass + 1))
-  else
-    echo "   golden replay DIFFERS from the host: see $res/"; fail=$((fail + 1))
-  fi
-  echo "   lfe_fsw + lfe_hal (-O2): text $text, data $data, bss $bss bytes"
-  [ "$json" != "{" ] && json="$json,"
-  json="$json\"$name\": {\"text_bytes\": $text, \"data_bytes\": $data, \"bss_bytes\": $bss, \"golden_bitexact\": $ok}"
+  cmp -s "$res/replay.hex.csv" "$golden/replay.hex.csv" &&
+    [ "$(sha256sum <"$res/tm.bin" | cut -d' ' -f1)" = "$(cut -d' ' -f1 "$golden/tm.sha256")" ] &&
+    cmp -s "$res/summary.txt" "$golden/summary.txt"
 }
-run_target cortex-m7 arm-none-eabi-size
-run_target ppc750 powerpc-linux-gnu-size qemu-ppc
-echo "$json}" | python3 -m json.tool >"$out/report.json"
+
+for target in cortex-m7 ppc750; do
+  dir="$out/$target"
+  cpputest="$out/cpputest/$target"
+  echo "== $target"
+  tests_ok[$target]=false; golden_ok[$target]=false
+  if ! toolchain/cpputest-for-target.sh "$target" "$root/$cpputest"; then
+    echo "   CppUTest for $target: FAILED"; fail=$((fail + 1)); continue
+  fi
+  if ! { cmake --preset "$target" -DLFE_BUILD_TESTS=ON "-DLFE_CPPUTEST_PREFIX=$root/$cpputest" \
+           >"$out/$target.configure.log" 2>&1 &&
+         cmake --build "$dir" -j2 >"$out/$target.build.log" 2>&1; }; then
+    echo "   build FAILED (see $out/$target.build.log)"; fail=$((fail + 1)); continue
+  fi
+  echo "-- CppUTest runners under qemu"
+  note run_tests "$target" "$dir" && tests_ok[$target]=true || echo "   FAILED (see $dir/ctest.log)"
+  echo "-- golden replay"
+  if note run_golden "$target" "$dir"; then
+    golden_ok[$target]=true; echo "   bit-identical to the host (CSV of doubles, TM stream, summary)"
+  else
+    echo "   DIFFERS from the host: see $dir/golden/"
+  fi
+  echo "-- budgets (-Os)"
+  note python3 tests/targets/budgets.py --target "$target" --fail-on-budget --build-dir "$out/$target-budgets" \
+    --out "$out/$target-budgets.json" >"$out/$target-budgets.txt" 2>&1 || echo "   budgets FAILED"
+  sed 's/^/   /' "$out/$target-budgets.txt"
+done
+
+python3 - "$out" "${tests_ok[cortex-m7]}" "${golden_ok[cortex-m7]}" "${tests_ok[ppc750]}" "${golden_ok[ppc750]}" <<'PY'
+import json, os, sys
+out = sys.argv[1]
+flags = {"cortex-m7": (sys.argv[2], sys.argv[3]), "ppc750": (sys.argv[4], sys.argv[5])}
+report = {}
+for target, (tests, golden) in flags.items():
+    b = {}
+    p = os.path.join(out, f"{target}-budgets.json")
+    if os.path.exists(p):
+        b = json.load(open(p))
+    entry = {k: b.get(k) for k in ["text_bytes", "data_bytes", "bss_bytes", "stack_bytes_cycle",
+                                   "stack_bytes_table", "audit_clean", "compensator_bytes", "runner_bytes"]}
+    entry["tests_passed"] = tests == "true"
+    entry["golden_bitexact"] = golden == "true"
+    entry["optimisation"] = "-Os for sizes, stack and audit; -O2 for tests and golden replay"
+    entry["details"] = os.path.basename(p)
+    report[target] = entry
+json.dump(report, open(os.path.join(out, "report.json"), "w"), indent=2)
+print(json.dumps(report, indent=2))
+PY
 echo "written: $out/report.json"
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -5,3 +5,8 @@
 # default, which would change the results' last bits.
 add_compile_options(-mcpu=750)
 add_link_options(-static)
+
+# Tests on the target run through qemu-ppc (the toolchain file's CMAKE_CROSSCOMPILING_EMULATOR).
+# Their libm references: tests/targets/ppc_libm_shim.cpp says why glibc's double functions are
+# replaced there for this target.
+set(LFE_TARGET_TEST_SUPPORT ${CMAKE_CURRENT_LIST_DIR}/../../tests/targets/ppc_libm_shim.cpp)

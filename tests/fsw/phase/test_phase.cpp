@@ -3,6 +3,7 @@
 // bits, quoted to 17 digits), a quad-precision reference for the wrap (__float128 arithmetic,
 // 2 pi as the sum of three doubles, exact to 2^-107), and circular orbits built by hand in an
 // inertial frame with the host libm.
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -26,10 +27,18 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kWrapBound_rad = 1.8e-15;  // PHS-001/003: 2 ulp of 2 pi
 
+// The precision tests need a reference wider than double: GCC's __float128, or a long double of
+// at least 106 bits (IEEE quad on AArch64, double-double on PowerPC). Where neither exists
+// (32-bit ARM: long double is double) they are left out; the host runs them.
 #if defined(__SIZEOF_FLOAT128__)
+#define LFE_TEST_HAVE_WIDE 1
 using Wide = __float128;
+#elif LDBL_MANT_DIG >= 106
+#define LFE_TEST_HAVE_WIDE 1
+using Wide = long double;
 #else
-using Wide = long double;  // AArch64: IEEE quad already
+#define LFE_TEST_HAVE_WIDE 0
+using Wide = long double;
 #endif
 
 // 2 pi = part1 + part2 + part3 + 2^-107-ish: the same split as fsw/phase (derived with mpmath).
@@ -39,7 +48,7 @@ const Wide kTwoPiWide = static_cast<Wide>(6.2831852436065674) +
 
 // Exact omega0 (t - t0) mod 2 pi in wide precision: the product of two doubles is exact in quad
 // up to 2^-113 relative, and k 2 pi to 2^-107 * k.
-double wideTimePhase(double t_s, double t0_s, double omega0_rad_s) {
+[[maybe_unused]] double wideTimePhase(double t_s, double t0_s, double omega0_rad_s) {
   const Wide phase =
       static_cast<Wide>(omega0_rad_s) * (static_cast<Wide>(t_s) - static_cast<Wide>(t0_s));
   Wide k = static_cast<Wide>(static_cast<long long>(phase / kTwoPiWide));
@@ -128,6 +137,7 @@ TEST(Phase, WrapHandValues) {
   CHECK(w >= 0.0 && w < kTwoPi);
 }
 
+#if LFE_TEST_HAVE_WIDE
 // PHS-001/002: the result is always in [0, kTwoPi), within 2 ulp of 2 pi of the exact remainder
 // (wide reference) up to 5e8 rad; beyond that and for non-finite input it is NaN.
 TEST(Phase, WrapRangeAndPrecision) {
@@ -157,6 +167,7 @@ TEST(Phase, WrapRangeAndPrecision) {
   CHECK(std::isnan(wrapTwoPi(kInf)));
   CHECK(std::isnan(wrapTwoPi(kNaN)));
 }
+#endif
 
 // PHS-003: hand values of the time phase. omega0 = 2^-10 rad/s is exact, and t, t0 are exact
 // GPS times, so the phase 2^-10 * 1e8 = 97656.25 rad is exact; its remainder mod 2 pi is
@@ -177,6 +188,7 @@ TEST(Phase, TimePhaseHandValues) {
   CHECK(std::isnan(timePhase(t0 + 1.0e9, t0, 1.0)));  // 1e9 rad > kMaxWrapAngle_rad
 }
 
+#if LFE_TEST_HAVE_WIDE
 // PHS-003: random GPS times (t0 in [1e9, 2e9] s), |t - t0| <= 1e8 s, LEO rates, against the wide
 // reference: within 2 ulp of 2 pi.
 TEST(Phase, TimePhasePrecisionOverLongSpans) {
@@ -201,6 +213,7 @@ TEST(Phase, TimePhasePrecisionOverLongSpans) {
   std::printf("\n  PHS-003 timePhase max error %.2e rad (|t - t0| <= 1e8 s)\n", worst);
   CHECK(worst <= kWrapBound_rad);
 }
+#endif
 
 // PHS-004: a 97.4 deg circular orbit built in an inertial frame for many u and RAAN, rotated to
 // ECEF by several Earth angles (v_ecef = R (v_i - omega_E x r_i)): argumentOfLatitude returns

@@ -9,7 +9,6 @@
 #include <cctype>
 #include <cstdint>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -143,15 +142,20 @@ struct Page {
   std::string text;
 };
 
+// Every docs/icd/*.md: the build lists them (LFE_ICD_PAGES, "a.md,b.md,..." from a configure-time
+// glob that re-runs when the folder changes), so the test needs no directory listing, which a
+// bare-metal target with semihosting does not have.
 std::vector<Page> readIcdPages() {
   std::vector<Page> pages;
-  const std::filesystem::path dir = std::filesystem::path(LFE_SOURCE_DIR) / "docs" / "icd";
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (!entry.is_regular_file() || entry.path().extension() != ".md") continue;
-    std::ifstream f(entry.path(), std::ios::binary);
+  std::stringstream names(LFE_ICD_PAGES);
+  std::string name;
+  while (std::getline(names, name, ',')) {
+    if (name.empty()) continue;
+    std::ifstream f(std::string(LFE_SOURCE_DIR) + "/docs/icd/" + name, std::ios::binary);
+    CHECK_TEXT(f.good(), ("cannot open docs/icd/" + name).c_str());
     std::ostringstream ss;
     ss << f.rdbuf();
-    pages.push_back(Page{entry.path().filename().string(), ss.str()});
+    pages.push_back(Page{name, ss.str()});
   }
   std::sort(pages.begin(), pages.end(), [](const Page& a, const Page& b) { return a.file < b.file; });
   return pages;
