@@ -10,7 +10,7 @@ if(LFE_CPPUTEST_PREFIX)
   target_link_libraries(lfe_cpputest INTERFACE ${LFE_CPPUTEST_PREFIX}/lib/libCppUTest.a)
   set(LFE_CPPUTEST lfe_cpputest)
   set(LFE_TEST_AREAS fsw hal)
-  set(LFE_TEST_HOST_ONLY hal/host hal/runner)  # need host libraries (files, the mission config)
+  set(LFE_TEST_HOST_ONLY hal/host)  # file-backed ports: host code
 else()
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(CPPUTEST REQUIRED IMPORTED_TARGET cpputest)

@@ -88,6 +88,8 @@ for target, (tests, golden) in flags.items():
     entry["tests_passed"] = tests == "true"
     entry["golden_bitexact"] = golden == "true"
     entry["optimisation"] = "-Os for sizes, stack and audit; -O2 for tests and golden replay"
+    entry["stack_details"] = b.get("stack_details")  # recursion, dynamic frames, unknown callees
+    entry["needs_from_outside"] = b.get("needs_from_outside")
     entry["details"] = os.path.basename(p)
     report[target] = entry
 json.dump(report, open(os.path.join(out, "report.json"), "w"), indent=2)

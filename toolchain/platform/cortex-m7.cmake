@@ -22,7 +22,8 @@ include_directories(SYSTEM ${CMAKE_BINARY_DIR}/header-only)
 
 # Tests on the target: CTest runs each runner through qemu (tests/targets/qemu-m7.sh).
 set(CMAKE_CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_LIST_DIR}/../../tests/targets/qemu-m7.sh)
-# The trig and model accuracy tests take their references from a long double wider than double;
-# newlib's long double on ARM is double, so they are left out here. The host runs them, and the
-# golden replay checks these kernels bit for bit on this target.
-set(LFE_TARGET_TEST_EXCLUDE fsw/math/test_trig.cpp fsw/model/test_fourier.cpp)
+# The trig accuracy tests take their references from a long double wider than double; newlib's
+# long double on ARM is double, so they are left out here (as are the model's and the phase's
+# accuracy tests, by their own #if). The host runs them, and the golden replay checks these
+# kernels bit for bit on this target.
+set(LFE_TARGET_TEST_EXCLUDE fsw/math/test_trig.cpp)

@@ -2,6 +2,7 @@
 // Reference values: direct evaluation of a0 + sum a_n cos(n u) + b_n sin(n u) with the host's
 // long double libm (cosl, sinl: 11+ bits beyond double), each cos(n u) computed on its own.
 // Coefficients are random with fixed seeds (reproducible), of the seed paper's magnitudes.
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -22,8 +23,9 @@ using lfe::kMaxHarmonics;
 
 namespace {
 
-static_assert(std::numeric_limits<long double>::digits >= 64,
-              "the references need a long double wider than double");
+// The accuracy tests take references from a long double wider than double; where long double is
+// double (32-bit ARM), they are left out (the host runs them) and the exactness tests still run.
+#define LFE_TEST_HAVE_WIDE (LDBL_MANT_DIG >= 64)
 
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
@@ -50,12 +52,14 @@ DatumSet randomSet(std::mt19937_64& rng) {
 
 TEST_GROUP(Fourier){};
 
+#if LFE_TEST_HAVE_WIDE
 // MDL-003: the arcsec -> rad factor is the double nearest pi/648000 (reference: long double pi).
 TEST(Fourier, ArcsecFactorIsPiOver648000) {
   const long double exact = 3.141592653589793238462643383279502884L / 648000.0L;
   const long double half_ulp = std::ldexp(1.0L, std::ilogb(exact) - 53);
   CHECK(std::fabs(static_cast<long double>(lfe::kRadPerArcsec) - exact) <= half_ulp);
 }
+#endif
 
 // MDL-003: each angle is the arcsec sum, in the documented order, converted by one multiplication
 // with kRadPerArcsec (expected value: the same sums and product written out here, scalar).
@@ -108,6 +112,7 @@ TEST(Fourier, HarmonicsFirstOrderIsSinCosAndRestZero) {
   CHECK_EQUAL(0, h.m);
 }
 
+#if LFE_TEST_HAVE_WIDE
 // MDL-002: the recurrence error stays within n * 5e-16 for every n <= 8 over a dense grid of
 // u in [0, 2 pi) (200,000 points), against cosl(n u), sinl(n u).
 TEST(Fourier, HarmonicRecurrenceErrorBounded) {
@@ -131,7 +136,9 @@ TEST(Fourier, HarmonicRecurrenceErrorBounded) {
   }
   std::printf("\n");
 }
+#endif
 
+#if LFE_TEST_HAVE_WIDE
 // MDL-004: the model equals direct evaluation with cosl/sinl for random coefficients, M = 0..8,
 // 20,000 values of u each (u in [0, 2 pi) plus some outside, as the phase may come unwrapped),
 // within 1e-15 of the sum of |coefficients|; up to four sets evaluated together.
@@ -178,6 +185,7 @@ TEST(Fourier, ModelMatchesDirectEvaluation) {
               worst);
   CHECK(worst <= kModelRelativeBound);
 }
+#endif
 
 // MDL-004: the harmonics' order decides M: coefficients above h.m are never read, and a count of
 // 0 or above kMaxSetsPerCycle writes nothing.

@@ -5,7 +5,6 @@
 
 #include "codec/packets.hpp"
 #include "compensator/compensator.hpp"
-#include "core/mission.hpp"
 #include "math/rotation.hpp"
 #include "runner/cycle_runner.hpp"
 
@@ -46,13 +45,26 @@ std::vector<uint8_t> starPacket(lfe::Head head, double t, const lfe::WireQuat& q
   return b;
 }
 
+// Three heads 40 deg from zenith at azimuths 0, 110, 235 deg: Rz(az) Ry(180 deg - tilt), the
+// ICD's yaw/pitch rotation (the runner test needs valid installations, not particular ones).
+lfe::CompensatorConfig makeConfig() {
+  lfe::CompensatorConfig c = lfe::defaultCompensatorConfig();
+  const double deg = lfe::math::kPi / 180.0;
+  const double az[3] = {0.0, 110.0, 235.0};
+  for (int h = 0; h < 3; ++h) {
+    const double angles[3] = {az[h] * deg, 0.0, (180.0 - 40.0) * deg};
+    c.q_body_from_sensor[h] = lfe::math::toWire(lfe::math::datumRotation(angles));
+  }
+  return c;
+}
+
 struct Rig {
-  lfe::sim::Mission mission = lfe::sim::defaultMission();
+  lfe::CompensatorConfig config = makeConfig();
   lfe::Compensator comp;
   QueuePort star, gps;
   Sink sink;
-  Rig() { CHECK(comp.configure(mission.compensator) == lfe::ConfigStatus::Ok); }
-  lfe::WireQuat q(int h) const { return mission.compensator.q_body_from_sensor[h]; }  // body = J2000
+  Rig() { CHECK(comp.configure(config) == lfe::ConfigStatus::Ok); }
+  lfe::WireQuat q(int h) const { return config.q_body_from_sensor[h]; }  // body = J2000
 };
 
 }  // namespace
