@@ -69,31 +69,37 @@ int step(long n) {
     return 1;
   }
   const double block_s = kPrepared * s.mission.cycle_period_s;
+  std::vector<PreparedCycle> work = inputs;  // advanced in place by one block after each pass
   uint64_t checksum = 0;
   uint32_t bad = 0;
   lfe::CycleOutput out{};
+  const uint16_t want = lfe::out_flags::kAttitudeValid | lfe::out_flags::kInternalCorrected |
+                        lfe::out_flags::kExternalCorrected;
+  const double half_period = 0.5 * s.mission.cycle_period_s;
   const auto t0 = std::chrono::steady_clock::now();
+  size_t k = 0;
   for (long i = 0; i < n; ++i) {
-    const PreparedCycle& c = inputs[static_cast<size_t>(i % kPrepared)];
-    const double shift = static_cast<double>(i / kPrepared) * block_s;
-    lfe::StarSample st[3] = {c.star[0], c.star[1], c.star[2]};
-    for (auto& x : st) {
-      x.t_s += shift;
-      (void)comp.ingestStar(x);
-    }
+    PreparedCycle& c = work[k];
+    (void)comp.ingestStar(c.star[0]);
+    (void)comp.ingestStar(c.star[1]);
+    (void)comp.ingestStar(c.star[2]);
     if (c.has_gps) {
-      lfe::GpsFix g = c.gps;
-      g.t_s += shift;
-      (void)comp.ingestGps(g);
+      (void)comp.ingestGps(c.gps);
     }
     // Epoch half-way between samples: every head is interpolated, as in flight.
-    comp.step(c.star[0].t_s + shift - 0.5 * s.mission.cycle_period_s, out);
+    comp.step(c.star[0].t_s - half_period, out);
     uint64_t bits;
     std::memcpy(&bits, &out.q_j2000_from_cam.x, sizeof bits);
     checksum = (checksum * 1099511628211ull) ^ bits;
-    const uint16_t want = lfe::out_flags::kAttitudeValid | lfe::out_flags::kInternalCorrected |
-                          lfe::out_flags::kExternalCorrected;
     bad += i > 0 && ((out.flags & want) != want || out.mode != lfe::Mode::ABC);  // cycle 0 has no earlier sample
+    if (++k == work.size()) {  // next pass over the prepared inputs, one block later in time
+      k = 0;
+      for (size_t j = 0; j < work.size(); ++j) {
+        const double base = static_cast<double>((i + 1) / kPrepared) * block_s;
+        for (int h = 0; h < 3; ++h) work[j].star[h].t_s = inputs[j].star[h].t_s + base;
+        work[j].gps.t_s = inputs[j].gps.t_s + base;
+      }
+    }
   }
   const auto t1 = std::chrono::steady_clock::now();
   const double ns = std::chrono::duration<double, std::nano>(t1 - t0).count();
