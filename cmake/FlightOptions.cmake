@@ -8,18 +8,20 @@
 # lfe_eigen_config    PUBLIC: every translation unit that sees fsw headers must see Eigen
 #                     configured the same way (type layout), host tools and tests included.
 #   EIGEN_DONT_VECTORIZE        Eigen's SIMD paths reorder sums: no bit-exactness across targets
-#   EIGEN_NO_MALLOC             any Eigen heap use asserts (fixed-size types never need it)
+#   EIGEN_NO_MALLOC             (private to the flight libraries) any Eigen heap use asserts
 #   EIGEN_MPL2_ONLY             only MPL2-licensed Eigen code
 #   -ffp-contract=off           also here: fsw headers hold inline maths (datum rotation, boresight,
 #                               small-angle kernels) that ground tools compile into their own code;
 #                               the ground must compute the same datum as the board.
 add_library(lfe_eigen_config INTERFACE)
-target_compile_definitions(lfe_eigen_config INTERFACE
-  EIGEN_DONT_VECTORIZE EIGEN_NO_MALLOC EIGEN_MPL2_ONLY)
+target_compile_definitions(lfe_eigen_config INTERFACE EIGEN_DONT_VECTORIZE EIGEN_MPL2_ONLY)
 target_compile_options(lfe_eigen_config INTERFACE -ffp-contract=off -Wno-psabi)
 target_link_libraries(lfe_eigen_config INTERFACE Eigen3::Eigen)
 
 add_library(lfe_flight_options INTERFACE)
+# EIGEN_NO_MALLOC here, not in lfe_eigen_config: host tools may use dynamic Eigen (the ground
+# fits); it changes no type layout, so the two may differ.
+target_compile_definitions(lfe_flight_options INTERFACE EIGEN_NO_MALLOC)
 target_compile_options(lfe_flight_options INTERFACE
   -fno-exceptions -fno-rtti -ffp-contract=off -fno-math-errno
   -Wall -Wextra -Werror -Wshadow -Wconversion -Wsign-conversion -Wdouble-promotion

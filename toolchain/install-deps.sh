@@ -12,7 +12,8 @@ PACKAGES=(
   libbenchmark-dev       # Google Benchmark (lfe-bench companions)
   valgrind               # callgrind instruction counts, heap checks
   binutils               # nm for the symbol audit
-  python3                # small helper scripts (no third-party modules needed)
+  python3                # small helper scripts
+  python3-numpy          # sim/scripts/fit_numpy.py: the numpy side of the fit benchmark
 )
 
 missing=()

@@ -9,13 +9,18 @@
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <random>
+#include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "compensator/compensator.hpp"
+#include "core/fourier_fit.hpp"
 #include "core/simple_scenario.hpp"
 #include "math/rotation.hpp"
+#include "math/trig.hpp"
 #include "table/table.hpp"
 
 namespace {
@@ -108,6 +113,63 @@ int step(long n) {
   return bad == 0 ? 0 : 2;
 }
 
+// N samples over 50 orbits of u, three axes, constant + M harmonics with known coefficients (seed
+// magnitudes, arcsec) and 1.5" noise, made in process; times the fit alone (coefficients; the
+// residual pass is skipped). max_coef_error = max |fitted - generating coefficient| (noise-limited).
+// With --dump DIR the data and the fitted coefficients are written for sim/scripts/fit_numpy.py,
+// which fits the same design with numpy.linalg.lstsq and compares.
+int fit(long n, int m, const std::string& dump) {
+  std::mt19937_64 rng(2017);
+  std::uniform_real_distribution<double> coef(-20.0, 20.0), phase(0.0, 100.0 * lfe::math::kPi);
+  std::normal_distribution<double> noise(0.0, 1.5);
+  const size_t count = static_cast<size_t>(n);
+  std::vector<double> truth(3 * static_cast<size_t>(2 * m + 1));
+  for (double& c : truth) c = coef(rng);
+  std::vector<double> u(count), y(3 * count);
+  for (size_t i = 0; i < count; ++i) {
+    u[i] = phase(rng);
+    for (size_t a = 0; a < 3; ++a) {
+      const double* t = &truth[a * static_cast<size_t>(2 * m + 1)];
+      double v = t[0];
+      for (int k = 1; k <= m; ++k) v += t[2 * k - 1] * std::cos(k * u[i]) + t[2 * k] * std::sin(k * u[i]);
+      y[a * count + i] = v + noise(rng);
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const lfe::sim::FourierFitResult r =
+      lfe::sim::fitFourier(u.data(), {&y[0], &y[count], &y[2 * count]}, count, m, /*residual_pass=*/false);
+  const auto t1 = std::chrono::steady_clock::now();
+  if (!r.solved) {
+    std::fprintf(stderr, "lfe-bench: fit not solvable (condition %g)\n", r.condition);
+    return 1;
+  }
+  double max_err = 0.0;
+  for (size_t a = 0; a < 3; ++a) {
+    for (size_t j = 0; j < r.coefficients[a].size(); ++j) {
+      max_err = std::fmax(max_err, std::fabs(r.coefficients[a][j] - truth[a * static_cast<size_t>(2 * m + 1) + j]));
+    }
+  }
+  std::printf("fit_seconds=%.6f max_coef_error=%.3e\n", std::chrono::duration<double>(t1 - t0).count(), max_err);
+  std::fprintf(stderr, "fit: %ld samples, M = %d, condition %.3g, residual rms %.3f %.3f %.3f\n", n, m,
+               r.condition, r.residual_rms[0], r.residual_rms[1], r.residual_rms[2]);
+  if (!dump.empty()) {
+    std::ofstream(dump + "/u.f64", std::ios::binary).write(reinterpret_cast<const char*>(u.data()),
+                                                           static_cast<std::streamsize>(u.size() * 8));
+    std::ofstream(dump + "/y.f64", std::ios::binary).write(reinterpret_cast<const char*>(y.data()),
+                                                           static_cast<std::streamsize>(y.size() * 8));
+    std::ofstream cf(dump + "/coef.f64", std::ios::binary);
+    for (size_t a = 0; a < 3; ++a) {
+      cf.write(reinterpret_cast<const char*>(r.coefficients[a].data()),
+               static_cast<std::streamsize>(r.coefficients[a].size() * 8));
+    }
+    if (!cf) {
+      std::fprintf(stderr, "lfe-bench: cannot write to '%s'\n", dump.c_str());
+      return 1;
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -116,7 +178,15 @@ int main(int argc, char** argv) {
   auto* st = app.add_subcommand("step", "N compensator cycles: three heads, M = 8, both corrections");
   long n = 0;
   st->add_option("N", n, "number of cycles")->required()->check(CLI::NonNegativeNumber);
+  auto* ft = app.add_subcommand("fit", "least-squares Fourier fit of N samples, 3 axes, constant + M harmonics");
+  long fit_n = 0;
+  int fit_m = 0;
+  std::string dump;
+  ft->add_option("N", fit_n, "samples")->required()->check(CLI::PositiveNumber);
+  ft->add_option("M", fit_m, "harmonics")->required()->check(CLI::Range(0, 32));
+  ft->add_option("--dump", dump, "write u.f64, y.f64, coef.f64 here (for sim/scripts/fit_numpy.py)")->check(CLI::ExistingDirectory);
   CLI11_PARSE(app, argc, argv);
   if (st->parsed()) return step(n);
+  if (ft->parsed()) return fit(fit_n, fit_m, dump);
   return 0;
 }

@@ -1,0 +1,154 @@
+#include "core/fourier_fit.hpp"
+
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+
+#include "math/trig.hpp"
+
+namespace lfe::sim {
+
+FourierFitResult fitFourier(const double* u_rad, const std::array<const double*, 3>& y, size_t n,
+                            int harmonics, bool residual_pass) {
+  FourierFitResult r;
+  r.harmonics = harmonics;
+  r.samples = n;
+  const int m = harmonics;
+  const int k_max = 2 * m;
+  const int p = 2 * m + 1;
+  // Sums over the samples: C[k] = sum cos(k u), S[k] = sum sin(k u), k = 0..2M; per axis
+  // RC[a][n] = sum y cos(n u), RS[a][n] = sum y sin(n u), n = 0..M; and sum y^2.
+  std::vector<double> C(static_cast<size_t>(k_max) + 1, 0.0), S(static_cast<size_t>(k_max) + 1, 0.0);
+  std::array<std::vector<double>, 3> RC, RS;
+  std::array<double, 3> yy{};
+  for (int a = 0; a < 3; ++a) {
+    RC[a].assign(static_cast<size_t>(m) + 1, 0.0);
+    RS[a].assign(static_cast<size_t>(m) + 1, 0.0);
+  }
+  // The pass over the samples on plain local arrays (the harmonics of one sample, the running
+  // sums), so that the compiler keeps them in registers and vectorises the element-wise sums.
+  constexpr int kMaxK = 64;
+  if (k_max > kMaxK) {
+    return r;  // more harmonics than any table holds: refused (solved = false)
+  }
+  // Two samples per step, as the two lanes of a GCC vector: the recurrence and the sums run on
+  // both at once (lane sums are added at the end; the order is fixed, so results repeat exactly).
+  typedef double V2 __attribute__((vector_size(16)));
+  V2 c[kMaxK + 1], sn[kMaxK + 1];
+  V2 sc[kMaxK + 1] = {}, ss[kMaxK + 1] = {};
+  V2 rc[3][kMaxK / 2 + 1] = {}, rs[3][kMaxK / 2 + 1] = {};
+  V2 y2[3] = {};
+  const double* yp[3] = {y[0], y[1], y[2]};
+  const size_t pairs = n / 2;
+  for (size_t q = 0; q <= pairs; ++q) {
+    const size_t i0 = 2 * q, i1 = 2 * q + 1;
+    if (i0 >= n) break;
+    const bool two = i1 < n;  // the last sample of an odd n goes alone (lane 1 weighted 0)
+    double s0 = 0.0, c0 = 1.0, s1 = 0.0, c1 = 1.0;
+    math::sinCos(u_rad[i0], s0, c0);
+    if (two) math::sinCos(u_rad[i1], s1, c1);
+    const V2 w = {1.0, two ? 1.0 : 0.0};
+    const V2 cu = {c0, c1}, su = {s0, s1};
+    c[0] = w;
+    sn[0] = V2{0.0, 0.0};
+    c[1] = cu * w;
+    sn[1] = su * w;
+    for (int k = 2; k <= k_max; ++k) {  // angle addition, as fsw's harmonics
+      c[k] = c[k - 1] * cu - sn[k - 1] * su;
+      sn[k] = sn[k - 1] * cu + c[k - 1] * su;
+    }
+    for (int k = 1; k <= k_max; ++k) {
+      sc[k] += c[k];
+      ss[k] += sn[k];
+    }
+    for (int a = 0; a < 3; ++a) {
+      const V2 v = {yp[a][i0], two ? yp[a][i1] : 0.0};
+      y2[a] += v * v;
+      for (int k = 0; k <= m; ++k) {
+        rc[a][k] += v * c[k];
+        rs[a][k] += v * sn[k];
+      }
+    }
+  }
+  auto lanes = [](const V2& v) { return v[0] + v[1]; };
+  for (int k = 1; k <= k_max; ++k) {
+    C[static_cast<size_t>(k)] = lanes(sc[k]);
+    S[static_cast<size_t>(k)] = lanes(ss[k]);
+  }
+  for (int a = 0; a < 3; ++a) {
+    yy[static_cast<size_t>(a)] = lanes(y2[a]);
+    for (int k = 0; k <= m; ++k) {
+      RC[a][static_cast<size_t>(k)] = lanes(rc[a][k]);
+      RS[a][static_cast<size_t>(k)] = lanes(rs[a][k]);
+    }
+  }
+  C[0] = static_cast<double>(n);
+  auto Cs = [&](int k) { return C[static_cast<size_t>(k < 0 ? -k : k)]; };
+  auto Ss = [&](int k) { return k < 0 ? -S[static_cast<size_t>(-k)] : S[static_cast<size_t>(k)]; };
+
+  // Normal matrix, basis order [1, cos u, sin u, cos 2u, sin 2u, ...].
+  Eigen::MatrixXd N(p, p);
+  auto col = [](int j, int& order, bool& is_sin) {
+    order = (j + 1) / 2;
+    is_sin = j > 0 && (j % 2 == 0);
+  };
+  for (int i = 0; i < p; ++i) {
+    for (int j = 0; j < p; ++j) {
+      int ni, nj;
+      bool si, sj;
+      col(i, ni, si);
+      col(j, nj, sj);
+      double v;
+      if (!si && !sj) v = 0.5 * (Cs(ni - nj) + Cs(ni + nj));
+      else if (si && sj) v = 0.5 * (Cs(ni - nj) - Cs(ni + nj));
+      else if (!si && sj) v = 0.5 * (Ss(ni + nj) - Ss(ni - nj));  // cos(ni u) sin(nj u)
+      else v = 0.5 * (Ss(ni + nj) + Ss(ni - nj));                 // sin(ni u) cos(nj u)
+      N(i, j) = v;
+    }
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(N, Eigen::EigenvaluesOnly);
+  const double lmin = eig.eigenvalues().minCoeff(), lmax = eig.eigenvalues().maxCoeff();
+  r.condition = lmin > 0.0 ? lmax / lmin : INFINITY;
+  const Eigen::LLT<Eigen::MatrixXd> llt(N);
+  if (llt.info() != Eigen::Success || !(lmin > 0.0)) {
+    return r;  // solved = false: the phase coverage cannot separate the harmonics
+  }
+  const Eigen::MatrixXd Ninv = llt.solve(Eigen::MatrixXd::Identity(p, p));
+  for (int a = 0; a < 3; ++a) {
+    Eigen::VectorXd b(p);
+    b(0) = RC[a][0];
+    for (int k = 1; k <= m; ++k) {
+      b(2 * k - 1) = RC[a][static_cast<size_t>(k)];
+      b(2 * k) = RS[a][static_cast<size_t>(k)];
+    }
+    const Eigen::VectorXd x = llt.solve(b);
+    double rss = std::fmax(0.0, yy[static_cast<size_t>(a)] - x.dot(b));  // y'y - x'N x
+    if (residual_pass) {
+      rss = 0.0;
+      for (size_t i = 0; i < n; ++i) {
+        double s1 = 0.0, c1 = 1.0;
+        math::sinCos(u_rad[i], s1, c1);
+        double ck = 1.0, sk = 0.0, v = x(0);
+        for (int k = 1; k <= m; ++k) {
+          const double cn = ck * c1 - sk * s1;
+          sk = sk * c1 + ck * s1;
+          ck = cn;
+          v += x(2 * k - 1) * ck + x(2 * k) * sk;
+        }
+        const double e = y[static_cast<size_t>(a)][i] - v;
+        rss += e * e;
+      }
+    }
+    r.residual_rms[static_cast<size_t>(a)] = n > 0 ? std::sqrt(rss / static_cast<double>(n)) : 0.0;
+    const double s2 = n > static_cast<size_t>(p) ? rss / static_cast<double>(n - static_cast<size_t>(p)) : 0.0;
+    r.coefficients[static_cast<size_t>(a)].assign(x.data(), x.data() + p);
+    r.sigma[static_cast<size_t>(a)].resize(static_cast<size_t>(p));
+    for (int j = 0; j < p; ++j) r.sigma[static_cast<size_t>(a)][static_cast<size_t>(j)] = std::sqrt(s2 * Ninv(j, j));
+  }
+  r.solved = true;
+  return r;
+}
+
+}  // namespace lfe::sim

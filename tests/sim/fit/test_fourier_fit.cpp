@@ -1,0 +1,102 @@
+// Ground Fourier fit (sim/core/fourier_fit; seed eq. 2-3). Expected values: the coefficients the
+// data were made from, and the textbook standard error sigma * sqrt(2 / n) of a harmonic
+// coefficient for uniformly covered phase (sigma * sqrt(1 / n) for a0).
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "core/fourier_fit.hpp"
+
+// CppUTest last: its leak-detection macros redefine new for what follows.
+#include <CppUTest/TestHarness.h>
+
+namespace {
+
+struct Data {
+  std::vector<double> u;
+  std::array<std::vector<double>, 3> y;
+  std::array<std::vector<double>, 3> truth;
+};
+
+Data make(size_t n, int m, double noise, double u_span, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> coef(-20.0, 20.0), phase(0.0, u_span);
+  std::normal_distribution<double> gauss(0.0, noise > 0.0 ? noise : 1.0);
+  Data d;
+  for (auto& t : d.truth) {
+    t.resize(static_cast<size_t>(2 * m + 1));
+    for (double& c : t) c = coef(rng);
+  }
+  d.u.resize(n);
+  for (auto& y : d.y) y.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    d.u[i] = phase(rng);
+    for (int a = 0; a < 3; ++a) {
+      const auto& t = d.truth[static_cast<size_t>(a)];
+      double v = t[0];
+      for (int k = 1; k <= m; ++k) {
+        v += t[static_cast<size_t>(2 * k - 1)] * std::cos(k * d.u[i]) + t[static_cast<size_t>(2 * k)] * std::sin(k * d.u[i]);
+      }
+      d.y[static_cast<size_t>(a)][i] = v + (noise > 0.0 ? gauss(rng) : 0.0);
+    }
+  }
+  return d;
+}
+
+lfe::sim::FourierFitResult fit(const Data& d, int m) {
+  return lfe::sim::fitFourier(d.u.data(), {d.y[0].data(), d.y[1].data(), d.y[2].data()}, d.u.size(), m);
+}
+
+}  // namespace
+
+TEST_GROUP(FourierFit){};
+
+// FIT-001: noiseless data over whole orbits: the coefficients come back to rounding.
+TEST(FourierFit, RecoversNoiselessCoefficients) {
+  for (int m : {0, 1, 3, 8}) {
+    const Data d = make(20000, m, 0.0, 40.0 * M_PI, 1 + static_cast<uint64_t>(m));
+    const auto r = fit(d, m);
+    CHECK(r.solved);
+    for (int a = 0; a < 3; ++a) {
+      for (size_t j = 0; j < d.truth[static_cast<size_t>(a)].size(); ++j) {
+        DOUBLES_EQUAL(d.truth[static_cast<size_t>(a)][j], r.coefficients[static_cast<size_t>(a)][j], 1e-9);
+      }
+      CHECK(r.residual_rms[static_cast<size_t>(a)] < 1e-6);
+    }
+  }
+}
+
+// FIT-002: with noise, every coefficient lies within 5 reported sigma of the truth, and the
+// reported sigma matches the textbook value (uniform phase): sigma sqrt(2/n), a0 sigma sqrt(1/n).
+TEST(FourierFit, RecoversWithinReportedCovariance) {
+  const size_t n = 50000;
+  const double noise = 1.5;
+  const Data d = make(n, 8, noise, 60.0 * M_PI, 42);
+  const auto r = fit(d, 8);
+  CHECK(r.solved);
+  // Uniform phase: N ~ n diag(1, 1/2, ..., 1/2), so the eigenvalue ratio is about 2.
+  CHECK(r.condition > 1.9 && r.condition < 2.2);
+  for (int a = 0; a < 3; ++a) {
+    const auto& c = r.coefficients[static_cast<size_t>(a)];
+    const auto& s = r.sigma[static_cast<size_t>(a)];
+    for (size_t j = 0; j < c.size(); ++j) {
+      CHECK(std::fabs(c[j] - d.truth[static_cast<size_t>(a)][j]) < 5.0 * s[j]);
+      const double expected = noise * std::sqrt((j == 0 ? 1.0 : 2.0) / static_cast<double>(n));
+      DOUBLES_EQUAL(expected, s[j], 0.05 * expected);
+    }
+    DOUBLES_EQUAL(noise, r.residual_rms[static_cast<size_t>(a)], 0.02 * noise);
+  }
+}
+
+// FIT-003: ill-conditioning is reported: a phase covering a fifth of the orbit separates the
+// harmonics badly (large condition number); one phase value cannot be fitted at all.
+TEST(FourierFit, ReportsConditioning) {
+  const Data wide = make(5000, 4, 0.0, 2.0 * M_PI, 3);
+  const Data narrow = make(5000, 4, 0.0, 0.4 * M_PI, 3);
+  const auto rw = fit(wide, 4), rn = fit(narrow, 4);
+  CHECK(rn.condition > 1e4 * rw.condition);
+  Data one = wide;
+  for (double& u : one.u) u = 1.0;
+  const auto r1 = fit(one, 4);
+  CHECK_FALSE(r1.solved);
+}
