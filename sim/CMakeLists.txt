@@ -15,3 +15,7 @@ target_compile_options(lfe-sim PRIVATE -Wall -Wextra -Werror)
 add_executable(lfe-bench bench/lfe_bench.cpp ${LFE_TARGET_STARTUP})
 target_link_libraries(lfe-bench PRIVATE lfe_sim_core)
 target_compile_options(lfe-bench PRIVATE -Wall -Wextra -Werror)
+
+add_executable(lfe-ground lfe_ground/main.cpp ${LFE_TARGET_STARTUP})
+target_link_libraries(lfe-ground PRIVATE lfe_sim_core)
+target_compile_options(lfe-ground PRIVATE -Wall -Wextra -Werror)

@@ -24,5 +24,21 @@ printf 'not a table' >"$out/bad-table.bin"
 check 1 "replay with a corrupt table" "$bin/lfe-sim" replay --telemetry "$out/rec/telemetry.bin" --table "$out/bad-table.bin" --out "$out/x.csv"
 grep -q "rejected" "$out/stderr" || { echo "FAIL: corrupt table error does not say rejected"; fail=$((fail + 1)); }
 check 1 "lfe-sim with no command" "$bin/lfe-sim"
+# lfe-ground table build / show: the true model file rebuilds the writer's table byte for byte
+# (same id and window), show accepts it and refuses a corrupted copy.
+check 0 "lfe-ground --help" "$bin/lfe-ground" --help
+check 0 "lfe-ground table build --help" "$bin/lfe-ground" table build --help
+check 0 "lfe-ground table build" "$bin/lfe-ground" table build --internal "$out/rec/model-true.json" \
+  --external "$out/rec/model-true.json" --table-id 1 --valid-from 1399913600 --valid-until 1402592000 \
+  --created 1400000000 --out "$out/rebuilt.bin"
+n=$((n + 1))
+if cmp -s "$out/rebuilt.bin" "$out/rec/table-true.bin"; then :; else echo "FAIL: rebuilt table differs from table-true.bin"; fail=$((fail + 1)); fi
+check 0 "lfe-ground table show" "$bin/lfe-ground" table show "$out/rebuilt.bin"
+grep -q "all checks passed" "$out/stdout" || { echo "FAIL: table show did not pass the table"; fail=$((fail + 1)); }
+cp "$out/rebuilt.bin" "$out/corrupt.bin"; printf '\x55' | dd of="$out/corrupt.bin" bs=1 seek=100 conv=notrunc 2>/dev/null
+check 1 "lfe-ground table show of a corrupted image" "$bin/lfe-ground" table show "$out/corrupt.bin"
+grep -q "REJECTED (bad_crc)" "$out/stdout" || { echo "FAIL: corrupted table not reported as bad_crc"; fail=$((fail + 1)); }
+check 1 "lfe-ground table build of a missing model" "$bin/lfe-ground" table build --internal /nonexistent.json \
+  --table-id 1 --valid-from 0 --valid-until 10 --out "$out/x.bin"
 echo "$((n - fail)) passed, $fail failed"
 [ $fail -eq 0 ]

@@ -11,6 +11,7 @@
 #include "attitude/attitude.hpp"
 #include "codec/cuc.hpp"
 #include "codec/packets.hpp"
+#include "core/model_file.hpp"
 #include "math/rotation.hpp"
 #include "math/trig.hpp"
 
@@ -322,6 +323,7 @@ WriteSummary writeSimpleScenario(const SimpleScenario& s, const std::string& out
   std::ofstream tf(out_dir + "/table-true.bin", std::ios::binary | std::ios::trunc);
   tf.write(reinterpret_cast<const char*>(img), static_cast<std::streamsize>(n));
   if (!tf) throw std::runtime_error("cannot write '" + out_dir + "/table-true.bin'");
+  saveModelFile(out_dir + "/model-true.json", table);  // the same coefficients as a model file
   saveMission(out_dir + "/mission.json", s.mission);
   return sum;
 }

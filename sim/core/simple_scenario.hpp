@@ -7,6 +7,7 @@
 //   telemetry.bin   recorded telemetry (docs/icd: star-sensor and GPS packets, arrival order)
 //   truth.csv       per cycle epoch: t, u, q_j2000_from_body, q_j2000_from_cam (truth)
 //   table-true.bin  coefficient table holding the truth's own Fourier coefficients
+//   model-true.json the same coefficients as a model file (docs/icd/model-file.md)
 //   mission.json    the mission configuration the recording was made with
 #pragma once
 

@@ -29,7 +29,7 @@ int runSimple(const std::string& out_dir, double duration_s, double start_s, uin
   const auto sum = lfe::sim::writeSimpleScenario(s, out_dir);
   std::fprintf(stderr,
                "simple: wrote %s/telemetry.bin (%llu star-sensor + %llu GPS packets, %.0f s), "
-               "truth.csv (%llu epochs), table-true.bin, mission.json\n",
+               "truth.csv (%llu epochs), table-true.bin, model-true.json, mission.json\n",
                out_dir.c_str(), static_cast<unsigned long long>(sum.star_packets),
                static_cast<unsigned long long>(sum.gps_packets), duration_s,
                static_cast<unsigned long long>(sum.truth_rows));

@@ -1,0 +1,143 @@
+// lfe-ground: the ground calibration chain's tools. Now: coefficient tables.
+//   lfe-ground table build --internal MODEL.json [--external MODEL.json] --table-id N
+//                          --valid-from GPS_S --valid-until GPS_S [--created GPS_S] --out TABLE.bin
+//   lfe-ground table show TABLE.bin
+// Tables are encoded and validated by fsw's own codec (fsw/table): what build writes is exactly
+// what the board accepts, and show checks it the way the board does.
+#include <cinttypes>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "core/model_file.hpp"
+#include "table/table.hpp"
+
+namespace {
+
+const char* const kPairNames[3] = {"AB", "AC", "BC"};
+const char* const kAxisNames[3] = {"yaw", "roll", "pitch"};
+
+std::vector<uint8_t> readFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error("cannot open '" + path + "'");
+  return std::vector<uint8_t>(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+}
+
+int build(const std::string& internal, const std::string& external, unsigned table_id, double from,
+          double until, double created, const std::string& out) {
+  lfe::CoefficientTable t{};
+  if (!internal.empty()) {
+    t = lfe::sim::loadModelFile(internal);
+    t.set_mask = static_cast<uint8_t>(t.set_mask & ~(1u << static_cast<unsigned>(lfe::SetId::Ext)));
+  }
+  if (!external.empty()) {
+    const lfe::CoefficientTable e = lfe::sim::loadModelFile(external);
+    const unsigned ext = 1u << static_cast<unsigned>(lfe::SetId::Ext);
+    if (!(e.set_mask & ext)) throw std::runtime_error("'" + external + "' has no Ext set");
+    if (internal.empty()) {
+      t = e;
+      t.set_mask = static_cast<uint8_t>(ext);
+    } else {
+      if (e.harmonics != t.harmonics || e.phase_source != t.phase_source || e.reference != t.reference ||
+          e.t0_gps_s != t.t0_gps_s || e.omega0_rad_s != t.omega0_rad_s) {
+        throw std::runtime_error("internal and external models differ in M, phase or reference: one table has one of each");
+      }
+      t.sets[static_cast<int>(lfe::SetId::Ext)] = e.sets[static_cast<int>(lfe::SetId::Ext)];
+      t.set_mask = static_cast<uint8_t>(t.set_mask | ext);
+      t.ext_cover_start_rad = e.ext_cover_start_rad;
+      t.ext_cover_length_rad = e.ext_cover_length_rad;
+    }
+  }
+  if (internal.empty() && external.empty()) throw std::runtime_error("give --internal and/or --external");
+  t.table_id = static_cast<uint16_t>(table_id);
+  t.valid_from_gps_s = static_cast<uint32_t>(from);
+  t.valid_until_gps_s = static_cast<uint32_t>(until);
+  t.created_gps_s = static_cast<uint32_t>(created >= 0.0 ? created : from);
+  uint8_t img[lfe::kMaxTableImageSize];
+  const size_t n = lfe::encodeTable(t, img, sizeof img);
+  if (n == 0) throw std::runtime_error("the table codec refused the table (harmonics out of range)");
+  lfe::CoefficientTable check{};
+  const lfe::TableStatus st = lfe::decodeTable(img, n, check);
+  if (st != lfe::TableStatus::Ok) {
+    throw std::runtime_error(std::string("the table would be rejected on board: ") + lfe::tableStatusName(st));
+  }
+  std::ofstream f(out, std::ios::binary | std::ios::trunc);
+  f.write(reinterpret_cast<const char*>(img), static_cast<std::streamsize>(n));
+  if (!f) throw std::runtime_error("cannot write '" + out + "'");
+  std::fprintf(stderr, "table build: %s, %zu bytes, table id %u, M = %u, reference %s, valid [%u, %u)\n",
+               out.c_str(), n, table_id, t.harmonics, kPairNames[static_cast<int>(t.reference)],
+               t.valid_from_gps_s, t.valid_until_gps_s);
+  return 0;
+}
+
+int show(const std::string& path) {
+  const std::vector<uint8_t> img = readFile(path);
+  lfe::CoefficientTable t{};
+  const lfe::TableStatus st = lfe::decodeTable(img.data(), img.size(), t);
+  if (st != lfe::TableStatus::Ok) {
+    std::printf("%s: %zu bytes: REJECTED (%s) - the board would refuse this image\n", path.c_str(), img.size(),
+                lfe::tableStatusName(st));
+    return 1;
+  }
+  const uint32_t crc = img.size() >= 4 ? (static_cast<uint32_t>(img[img.size() - 4]) << 24) |
+                                             (static_cast<uint32_t>(img[img.size() - 3]) << 16) |
+                                             (static_cast<uint32_t>(img[img.size() - 2]) << 8) | img[img.size() - 1]
+                                       : 0;
+  std::printf("%s: %zu bytes, CRC-32 0x%08" PRIX32 " ok, all checks passed\n", path.c_str(), img.size(), crc);
+  std::printf("table id %u, created %u, valid [%u, %u) s GPS\n", t.table_id, t.created_gps_s, t.valid_from_gps_s,
+              t.valid_until_gps_s);
+  std::printf("reference %s, M = %u, phase %s", kPairNames[static_cast<int>(t.reference)], t.harmonics,
+              t.phase_source == lfe::PhaseSource::Time ? "time" : "argument of latitude");
+  if (t.phase_source == lfe::PhaseSource::Time) std::printf(" (t0 %.6f s, omega0 %.12g rad/s)", t.t0_gps_s, t.omega0_rad_s);
+  std::printf("\nexternal set observed over phase [start %.6f rad, length %.6f rad)\n", t.ext_cover_start_rad,
+              t.ext_cover_length_rad);
+  for (int k = 0; k < lfe::kSetCount; ++k) {
+    if (!((t.set_mask >> k) & 1u)) continue;
+    std::printf("set %s (arcsec: a0, then a_n b_n for n = 1..M)\n", lfe::sim::setName(static_cast<lfe::SetId>(k)));
+    for (int a = 0; a < 3; ++a) {
+      const lfe::AxisCoefficients& c = t.sets[k].axis[a];
+      std::printf("  %-5s %10.4f", kAxisNames[a], c.a0_arcsec);
+      for (int n = 0; n < t.harmonics; ++n) std::printf(" | %9.4f %9.4f", c.a_arcsec[n], c.b_arcsec[n]);
+      std::printf("\n");
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"lfe-ground: ground calibration tools (coefficient tables)"};
+  app.require_subcommand(1);
+  auto* table = app.add_subcommand("table", "coefficient-table images (docs/icd/coefficient-table.md)");
+  table->require_subcommand(1);
+  auto* b = table->add_subcommand("build", "build a table image from model files (docs/icd/model-file.md)");
+  std::string internal, external, out;
+  unsigned table_id = 0;
+  double from = 0.0, until = 0.0, created = -1.0;
+  b->add_option("--internal", internal, "internal model: the mode sets")->check(CLI::ExistingFile);
+  b->add_option("--external", external, "external model: the Ext set and its phase coverage")->check(CLI::ExistingFile);
+  b->add_option("--table-id", table_id, "table id (1..65535; 0 means none in TM)")->required()->check(CLI::Range(1u, 65535u));
+  b->add_option("--valid-from", from, "[s GPS] first second the table applies")->required()->check(CLI::NonNegativeNumber);
+  b->add_option("--valid-until", until, "[s GPS] the table no longer applies from here")->required()->check(CLI::NonNegativeNumber);
+  b->add_option("--created", created, "[s GPS] creation time (default: --valid-from)");
+  b->add_option("--out", out, "table image to write")->required();
+  auto* s = table->add_subcommand("show", "print a table image and check it as the board does");
+  std::string path;
+  s->add_option("TABLE", path, "table image")->required()->check(CLI::ExistingFile);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (b->parsed()) return build(internal, external, table_id, from, until, created, out);
+    if (s->parsed()) return show(path);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lfe-ground: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
