@@ -70,8 +70,8 @@ int build(const std::string& internal, const std::string& external, unsigned tab
   std::ofstream f(out, std::ios::binary | std::ios::trunc);
   f.write(reinterpret_cast<const char*>(img), static_cast<std::streamsize>(n));
   if (!f) throw std::runtime_error("cannot write '" + out + "'");
-  std::fprintf(stderr, "table build: %s, %zu bytes, table id %u, M = %u, reference %s, valid [%u, %u)\n",
-               out.c_str(), n, table_id, t.harmonics, kPairNames[static_cast<int>(t.reference)],
+  std::fprintf(stderr, "table build: %s, %zu bytes, table id %u, M = %u, reference %s, valid [%" PRIu32 ", %" PRIu32 ")\n",
+               out.c_str(), n, table_id, static_cast<unsigned>(t.harmonics), kPairNames[static_cast<int>(t.reference)],
                t.valid_from_gps_s, t.valid_until_gps_s);
   return 0;
 }
@@ -90,9 +90,10 @@ int show(const std::string& path) {
                                              (static_cast<uint32_t>(img[img.size() - 2]) << 8) | img[img.size() - 1]
                                        : 0;
   std::printf("%s: %zu bytes, CRC-32 0x%08" PRIX32 " ok, all checks passed\n", path.c_str(), img.size(), crc);
-  std::printf("table id %u, created %u, valid [%u, %u) s GPS\n", t.table_id, t.created_gps_s, t.valid_from_gps_s,
-              t.valid_until_gps_s);
-  std::printf("reference %s, M = %u, phase %s", kPairNames[static_cast<int>(t.reference)], t.harmonics,
+  std::printf("table id %u, created %" PRIu32 ", valid [%" PRIu32 ", %" PRIu32 ") s GPS\n",
+              static_cast<unsigned>(t.table_id), t.created_gps_s, t.valid_from_gps_s, t.valid_until_gps_s);
+  std::printf("reference %s, M = %u, phase %s", kPairNames[static_cast<int>(t.reference)],
+              static_cast<unsigned>(t.harmonics),
               t.phase_source == lfe::PhaseSource::Time ? "time" : "argument of latitude");
   if (t.phase_source == lfe::PhaseSource::Time) std::printf(" (t0 %.6f s, omega0 %.12g rad/s)", t.t0_gps_s, t.omega0_rad_s);
   std::printf("\nexternal set observed over phase [start %.6f rad, length %.6f rad)\n", t.ext_cover_start_rad,
