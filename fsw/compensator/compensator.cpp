@@ -137,8 +137,6 @@ TableStatus Compensator::installTable(const uint8_t* image, size_t length) {
   return status;
 }
 
-void Compensator::removeTable() { has_table_ = false; }
-
 void Compensator::countRejected(Source source, Reject reason) {
   const int s = static_cast<int>(source) < kSourceCount ? static_cast<int>(source)
                                                         : static_cast<int>(Source::Unknown);

@@ -64,7 +64,6 @@ class Compensator {
 
   // Decode, validate and install a coefficient table image. The previous table stays on failure.
   TableStatus installTable(const uint8_t* image, size_t length);
-  void removeTable();
   bool hasTable() const { return has_table_; }
   const CoefficientTable& table() const { return table_; }
 

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "codec/packets.hpp"
+#include "core/file_io.hpp"
 #include "model/fourier.hpp"
 #include "table/table.hpp"
 
@@ -24,12 +25,6 @@ const char* const kFlagNames[16] = {"attitude_valid", "internal_corrected", "ext
                                     "phase_propagated", "external_out_of_coverage", "iba_alarm",
                                     "bit13", "bit14", "bit15"};
 const char* const kSourceNames[kSourceCount] = {"head_a", "head_b", "head_c", "gps", "unknown"};
-
-std::vector<uint8_t> readFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw std::runtime_error("cannot open '" + path + "'");
-  return std::vector<uint8_t>(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
-}
 
 void putDouble(std::string& s, double v, bool hex, double scale) {
   char b[40];
@@ -91,7 +86,7 @@ ReplaySummary runReplay(const ReplayOptions& opt) {
                              std::to_string(static_cast<int>(cs)) + ")");
   }
   if (!opt.table_path.empty()) {
-    const std::vector<uint8_t> img = readFile(opt.table_path);
+    const std::vector<uint8_t> img = readBinaryFile(opt.table_path);
     const TableStatus ts = comp.installTable(img.data(), img.size());
     if (ts != TableStatus::Ok) {
       throw std::runtime_error("table '" + opt.table_path + "' rejected: " + tableStatusName(ts));

@@ -15,6 +15,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/file_io.hpp"
 #include "core/model_file.hpp"
 #include "table/table.hpp"
 
@@ -22,12 +23,6 @@ namespace {
 
 const char* const kPairNames[3] = {"AB", "AC", "BC"};
 const char* const kAxisNames[3] = {"yaw", "roll", "pitch"};
-
-std::vector<uint8_t> readFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw std::runtime_error("cannot open '" + path + "'");
-  return std::vector<uint8_t>(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
-}
 
 int build(const std::string& internal, const std::string& external, unsigned table_id, double from,
           double until, double created, const std::string& out) {
@@ -77,7 +72,7 @@ int build(const std::string& internal, const std::string& external, unsigned tab
 }
 
 int show(const std::string& path) {
-  const std::vector<uint8_t> img = readFile(path);
+  const std::vector<uint8_t> img = lfe::sim::readBinaryFile(path);
   lfe::CoefficientTable t{};
   const lfe::TableStatus st = lfe::decodeTable(img.data(), img.size(), t);
   if (st != lfe::TableStatus::Ok) {
