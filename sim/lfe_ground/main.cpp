@@ -4,9 +4,14 @@
 //   lfe-ground table build --internal MODEL.json [--external MODEL.json] --table-id N
 //                          --valid-from GPS_S --valid-until GPS_S [--created GPS_S] --out TABLE.bin
 //   lfe-ground table show TABLE.bin
+//   lfe-ground invert-attitude --scenario S.json [--days N] --gcp FILE [--gcp FILE ...]
+//                              (--replay R.csv ... | --truth day-NN.csv ...) --out SERIES.csv [--window S]
 // Tables are encoded and validated by fsw's own codec (fsw/table): what build writes is exactly
 // what the board accepts, and show checks it the way the board does.
+#include <algorithm>
 #include <cinttypes>
+#include <cmath>
+#include <memory>
 #include <cstdio>
 #include <exception>
 #include <functional>
@@ -26,6 +31,11 @@
 #include "core/mission.hpp"
 #include "core/model_file.hpp"
 #include "ground/internal_eval.hpp"
+#include "ground/attitude_inversion.hpp"
+#include "ground/board_pose.hpp"
+#include "ground/evaluate.hpp"
+#include "ground/scenario.hpp"
+#include "core/geometry.hpp"
 #include "table/table.hpp"
 
 namespace {
@@ -150,6 +160,29 @@ std::function<void(double)> progressReporter(const char* what, bool quiet) {
   };
 }
 
+// lfe-ground evaluate: positioning without control points over the scenario's passes on the given
+// days (docs/design/positioning.md): the table on stdout, DIR/evaluate.json.
+int evaluatePositioning(const std::string& scenario_path, const std::vector<std::string>& without,
+                        const std::vector<std::string>& with,
+                        const std::vector<int>& days, const std::string& out_dir,
+                        const lfe::sim::EvaluateOptions& options) {
+  const lfe::sim::ScenarioModel model(lfe::sim::loadScenario(scenario_path));
+  const lfe::sim::PoseFunction truth = lfe::sim::truthPose(model);
+  const lfe::sim::BoardAttitude att_without = lfe::sim::BoardAttitude::fromReplayCsvs(without);
+  const lfe::sim::BoardAttitude att_with = lfe::sim::BoardAttitude::fromReplayCsvs(with);
+  const auto passes = lfe::sim::scenePasses(model, days);
+  if (passes.empty()) throw std::runtime_error("no side-swing pass of '" + scenario_path + "' on the given days");
+  const lfe::sim::EvaluateResult r = lfe::sim::evaluatePositioning(
+      model, passes, lfe::sim::boardPose(att_without, truth),
+      with.empty() ? lfe::sim::PoseFunction() : lfe::sim::boardPose(att_with, truth), options);
+  lfe::sim::ensureDirectory(out_dir);
+  const std::string json_path = out_dir + "/evaluate.json";
+  std::ofstream(json_path) << lfe::sim::positioningJson(r, options);
+  std::fputs(lfe::sim::formatPositioningTable(r).c_str(), stdout);
+  std::printf("written: %s\n", json_path.c_str());
+  return 0;
+}
+
 lfe::sim::GroundSeriesOptions seriesOptions(const std::vector<std::string>& telemetry, const std::string& mission,
                                             double rate_hz, const char* what, bool quiet) {
   lfe::sim::GroundSeriesOptions o;
@@ -160,10 +193,81 @@ lfe::sim::GroundSeriesOptions seriesOptions(const std::vector<std::string>& tele
   return o;
 }
 
+// invert-attitude: camera attitude per window of each control-point file (seed eq. 5), then the
+// series internal (reference) datum -> camera (docs/design/external-fit.md).
+int invertAttitude(const std::string& scenario, double days, const std::vector<std::string>& gcp,
+                   const std::vector<std::string>& replay, const std::vector<std::string>& truth,
+                   const lfe::sim::InversionOptions& o, const std::string& out, const std::string& attitudes) {
+  if (replay.empty() == truth.empty()) throw std::runtime_error("give --replay or --truth (one of them)");
+  lfe::sim::Scenario s = lfe::sim::loadScenario(scenario);
+  if (days > 0.0) s.days = days;
+  std::vector<lfe::sim::ControlPointFile> files;  // read first: a bad file fails before the large CSVs
+  for (const std::string& path : gcp) files.push_back(lfe::sim::readControlPoints(path));
+  const lfe::sim::ScenarioModel model(s);
+  const lfe::sim::ReferenceAttitude ref =
+      replay.empty() ? lfe::sim::loadReferenceFromTruth(truth) : lfe::sim::loadReferenceFromReplay(replay);
+  std::vector<lfe::sim::DatumSample> series;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> af(nullptr, &std::fclose);
+  if (!attitudes.empty()) {
+    af.reset(std::fopen(attitudes.c_str(), "wb"));
+    if (!af) throw std::runtime_error("cannot write '" + attitudes + "'");
+    std::fprintf(af.get(), "site,pass_id,t_gps_s,qw,qx,qy,qz,cov_xx,cov_xy,cov_xz,cov_yy,cov_yz,cov_zz,used,rejected,"
+                           "rms_px,rms_as\n");
+  }
+  for (size_t k = 0; k < files.size(); ++k) {
+    const lfe::sim::ControlPointFile& f = files[k];
+    const std::string& path = gcp[k];
+    if (!(f.t0_gps_s >= s.t_start_gps_s && f.t0_gps_s < model.tEnd())) {
+      throw std::runtime_error("'" + path + "': pass outside the scenario's span (give --days as for generate)");
+    }
+    // The truth pose's body attitude turns the lever arm: the plan must be generate's (same --days).
+    const auto& plan = model.manoeuvres();
+    if (std::none_of(plan.begin(), plan.end(), [&](const lfe::sim::Manoeuvre& m) {
+          return m.site == f.site && m.t_begin_s <= f.t0_gps_s && f.t0_gps_s <= m.t_end_s;
+        })) {
+      throw std::runtime_error("'" + path + "': the scenario plans no manoeuvre over " + f.site +
+                               " at this pass (give the scenario and --days of lfe-sim generate)");
+    }
+    const lfe::sim::PushbroomCamera cam(s.camera_model, lfe::sim::truthPose(model), model.frames(), f.t0_gps_s);
+    for (const lfe::sim::WindowAttitude& w : lfe::sim::invertAttitude(f, cam, o)) {
+      if (!w.ok) {
+        std::printf("%s %s t %.3f: no attitude (%s)\n", f.site.c_str(), f.pass_id.c_str(), w.t_gps_s, w.why.c_str());
+        continue;
+      }
+      const lfe::Quat& q = w.q_gcrs_from_cam;
+      const double as2 = lfe::sim::kArcsecHost * lfe::sim::kArcsecHost;
+      std::printf("%s %s t %.3f: %d used, %d rejected (truth outliers %d rejected, %d kept), RMS %.3f px %.4f\", "
+                  "sigma x/y/z %.3f/%.3f/%.3f\"\n", f.site.c_str(), f.pass_id.c_str(), w.t_gps_s, w.used, w.rejected,
+                  w.truth_outliers_rejected, w.truth_outliers_kept, w.rms_px, w.rms_arcsec,
+                  std::sqrt(w.cov_rad2(0, 0) / as2), std::sqrt(w.cov_rad2(1, 1) / as2), std::sqrt(w.cov_rad2(2, 2) / as2));
+      if (af) {
+        const lfe::Mat3& c = w.cov_rad2;
+        std::fprintf(af.get(), "%s,%s,%.6f,%.17g,%.17g,%.17g,%.17g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%d,%.6f,%.6f\n",
+                     f.site.c_str(), f.pass_id.c_str(), w.t_gps_s, q.w(), q.x(), q.y(), q.z(), c(0, 0), c(0, 1), c(0, 2),
+                     c(1, 1), c(1, 2), c(2, 2), w.used, w.rejected, w.rms_px, w.rms_arcsec);
+      }
+      lfe::Quat q_ref;
+      if (!ref.at(w.t_gps_s, q_ref)) {
+        std::printf("  no reference attitude at %.3f: left out of the series\n", w.t_gps_s);
+        continue;
+      }
+      series.push_back(lfe::sim::datumSample(w, q_ref, model.stateAt(w.t_gps_s).u_rad));
+      const lfe::sim::DatumSample& d = series.back();
+      std::printf("  cam <- ref: yaw %+.3f roll %+.3f pitch %+.3f arcsec (sigma %.3f %.3f %.3f), u %.4f rad\n",
+                  d.angles_arcsec[0], d.angles_arcsec[1], d.angles_arcsec[2], d.sigma_arcsec[0], d.sigma_arcsec[1],
+                  d.sigma_arcsec[2], d.u_rad);
+    }
+  }
+  std::sort(series.begin(), series.end(), [](const auto& a, const auto& b) { return a.t_gps_s < b.t_gps_s; });
+  lfe::sim::writeDatumSeries(out, series);
+  std::printf("series: %s, %zu samples\n", out.c_str(), series.size());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"lfe-ground: ground calibration tools (LFE detection, internal datum fit, coefficient tables)"};
+  CLI::App app{"lfe-ground: ground calibration tools (LFE detection, internal datum fit, coefficient tables, positioning evaluation)"};
   app.require_subcommand(1);
   auto* table = app.add_subcommand("table", "coefficient-table images (docs/icd/coefficient-table.md)");
   table->require_subcommand(1);
@@ -235,6 +339,39 @@ int main(int argc, char** argv) {
   fi->add_option("--report", f_report, "JSON report (docs/icd/ground-products.md)");
   fi->add_flag("--quiet", quiet, "no progress on stderr");
 
+  auto* inv = app.add_subcommand("invert-attitude", "camera attitude from control points per window (seed eq. 5) "
+                                                     "and the series reference datum -> camera");
+  std::string i_scenario, i_out, i_att;
+  double i_days = 0.0;
+  std::vector<std::string> i_gcp, i_replay, i_truth;
+  lfe::sim::InversionOptions io;
+  inv->add_option("--scenario", i_scenario, "scenario file of lfe-sim generate (camera model, orbit: the GPS track)")
+      ->required()->check(CLI::ExistingFile);
+  inv->add_option("--days", i_days, "days as given to lfe-sim generate (default: the scenario's)");
+  inv->add_option("--gcp", i_gcp, "control-point file (docs/icd/control-points.md); repeatable")->required()->check(CLI::ExistingFile);
+  inv->add_option("--replay", i_replay, "replay CSV with an internal-only table: the reference-datum attitude")->check(CLI::ExistingFile);
+  inv->add_option("--truth", i_truth, "truth/day-NN.csv instead: q_ref = q_cam * D(Ext) (testing)")->check(CLI::ExistingFile);
+  inv->add_option("--out", i_out, "series CSV to write")->required();
+  inv->add_option("--attitudes", i_att, "also write the per-window attitudes and covariances (CSV)");
+  inv->add_option("--window", io.window_s, "[s] sub-window length; 0: the whole pass")->check(CLI::NonNegativeNumber)->capture_default_str();
+  inv->add_option("--reject-k", io.reject_k, "reject |residual| > k robust sigma")->check(CLI::Range(2.0, 100.0))->capture_default_str();
+
+  auto* pe = app.add_subcommand("evaluate", "positioning without control points per calibration pass, before/after "
+                                            "(seed Tables 1-2; docs/design/positioning.md)");
+  std::string pe_scenario, pe_out;
+  std::vector<std::string> pe_without, pe_with;
+  std::vector<int> pe_days;
+  lfe::sim::EvaluateOptions po;
+  bool pe_gps = false;
+  pe->add_option("--scenario", pe_scenario, "scenario file the recording was generated from")->required()->check(CLI::ExistingFile);
+  pe->add_option("--replay", pe_without, "replay CSV without the table (lfe-sim replay --out); repeatable, in time order (one per day)")->required()->check(CLI::ExistingFile);
+  pe->add_option("--replay-with", pe_with, "replay CSV with the table; repeatable, in time order")->check(CLI::ExistingFile);
+  pe->add_option("--days", pe_days, "scenario days whose passes are evaluated (1 = the first)")->required()->check(CLI::PositiveNumber);
+  pe->add_option("--out", pe_out, "output directory: evaluate.json")->required();
+  pe->add_option("--lines", po.grid.lines, "scene length in lines")->check(CLI::Range(2, 10000000))->capture_default_str();
+  pe->add_option("--grid", po.grid.grid_lines, "grid points per side (lines and samples)")->check(CLI::Range(2, 101))->capture_default_str();
+  pe->add_flag("--gps-noise", pe_gps, "add a GPS position error per scene, N(0, the scenario's gps sigma) per axis");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (d->parsed()) {
@@ -283,6 +420,17 @@ int main(int argc, char** argv) {
     if (b->parsed()) return build(internal, external, table_id, from, until, created, out);
     if (s->parsed()) return show(path);
     if (ev->parsed()) return evaluateInternal(ev_truth, ev_model);
+    if (inv->parsed()) return invertAttitude(i_scenario, i_days, i_gcp, i_replay, i_truth, io, i_out, i_att);
+
+    if (pe->parsed()) {
+      po.grid.grid_samples = po.grid.grid_lines;
+      if (pe_gps) {
+        const lfe::sim::Scenario sc = lfe::sim::loadScenario(pe_scenario);
+        po.gps_sigma_m = sc.gps_sigma_position_m;
+        po.seed = sc.seed;
+      }
+      return evaluatePositioning(pe_scenario, pe_without, pe_with, pe_days, pe_out, po);
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lfe-ground: error: %s\n", e.what());
     return 1;
