@@ -129,7 +129,7 @@ ConfigStatus Compensator::configure(const CompensatorConfig& config) {
   return ConfigStatus::Ok;
 }
 
-// Validated first, then decoded in place: no second CoefficientTable (3,320 bytes) on the stack,
+// Validated first, then decoded in place: no second CoefficientTable (1,688 bytes) on the stack,
 // and the active table is untouched unless the image is valid (decodeTable leaves out unchanged
 // on a failure, and cannot fail on an image validateTable has just accepted).
 TableStatus Compensator::installTable(const uint8_t* image, size_t length) {

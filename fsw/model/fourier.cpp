@@ -98,6 +98,15 @@ __attribute__((always_inline)) inline Lanes load2(const double* p) {
   return v;
 }
 
+// Two table coefficients (binary32, format v2) widened to double: exact, so the sums below are
+// the double sums of the table's numbers, as before the format change.
+__attribute__((always_inline)) inline Lanes load2(const Coefficient* p) {
+  const Lanes v = {static_cast<double>(p[0]), static_cast<double>(p[1])};
+  return v;
+}
+
+__attribute__((always_inline)) inline double wide(Coefficient c) { return static_cast<double>(c); }
+
 // Inline: with m = kMaxHarmonics known at the call, the harmonic loop is unrolled.
 LFE_HOT_INLINE void evaluateOne(const DatumSet& set, const Harmonics& h, int m,
                                 double out_rad[kAxisCount]) {
@@ -115,13 +124,13 @@ LFE_UNROLL(4)
     acc_p += load2(&p.a_arcsec[n]) * c + load2(&p.b_arcsec[n]) * s;
   }
   if (n < m) {  // odd M: the last harmonic joins lane 0
-    acc_y[0] += y.a_arcsec[n] * h.cos_nu[n] + y.b_arcsec[n] * h.sin_nu[n];
-    acc_r[0] += r.a_arcsec[n] * h.cos_nu[n] + r.b_arcsec[n] * h.sin_nu[n];
-    acc_p[0] += p.a_arcsec[n] * h.cos_nu[n] + p.b_arcsec[n] * h.sin_nu[n];
+    acc_y[0] += wide(y.a_arcsec[n]) * h.cos_nu[n] + wide(y.b_arcsec[n]) * h.sin_nu[n];
+    acc_r[0] += wide(r.a_arcsec[n]) * h.cos_nu[n] + wide(r.b_arcsec[n]) * h.sin_nu[n];
+    acc_p[0] += wide(p.a_arcsec[n]) * h.cos_nu[n] + wide(p.b_arcsec[n]) * h.sin_nu[n];
   }
-  out_rad[0] = (y.a0_arcsec + (acc_y[0] + acc_y[1])) * kRadPerArcsec;
-  out_rad[1] = (r.a0_arcsec + (acc_r[0] + acc_r[1])) * kRadPerArcsec;
-  out_rad[2] = (p.a0_arcsec + (acc_p[0] + acc_p[1])) * kRadPerArcsec;
+  out_rad[0] = (wide(y.a0_arcsec) + (acc_y[0] + acc_y[1])) * kRadPerArcsec;
+  out_rad[1] = (wide(r.a0_arcsec) + (acc_r[0] + acc_r[1])) * kRadPerArcsec;
+  out_rad[2] = (wide(p.a0_arcsec) + (acc_p[0] + acc_p[1])) * kRadPerArcsec;
 }
 
 // evaluateSets, inline in both entry points.

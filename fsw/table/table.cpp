@@ -1,10 +1,11 @@
-// Coefficient-table image v1: the one encoder and the one decoder/validator.
+// Coefficient-table image v2: the one encoder and the one decoder/validator.
 // Byte layout and validation order: docs/icd/coefficient-table.md. Requirements: docs/design/table.md.
 //
 // Endianness: every multi-byte field is assembled with shifts, so the code is independent of the
-// host byte order. A double is moved through its IEEE-754 bit pattern (memcpy into uint64_t),
-// which assumes only that double and uint64_t share one byte order (true on every target we fly
-// or test: x86-64, ARM, PowerPC, big- or little-endian).
+// host byte order. A double (header) or float (body coefficient) is moved through its IEEE-754 bit
+// pattern (memcpy into uint64_t / uint32_t), which assumes only that the floating type and the
+// integer of its width share one byte order (true on every target we fly or test: x86-64, ARM,
+// PowerPC, big- or little-endian).
 #include "table/table.hpp"
 
 #include <cstring>
@@ -17,9 +18,14 @@
 namespace lfe {
 
 static_assert(std::numeric_limits<double>::is_iec559, "IEEE-754 binary64 required");
+static_assert(std::numeric_limits<float>::is_iec559, "IEEE-754 binary32 required");
 static_assert(sizeof(double) == sizeof(uint64_t), "double must be 64 bits");
-static_assert(kMaxTableImageSize == kTableHeaderSize + 8u * 3u * (1u + 2u * 8u) * 8u + kTableCrcSize,
-              "kMaxTableImageSize must match the header size");
+static_assert(sizeof(Coefficient) == kCoefficientSize && sizeof(Coefficient) == sizeof(uint32_t),
+              "a coefficient is a 32-bit binary32");
+static_assert(kMaxTableImageSize == kTableHeaderSize + static_cast<size_t>(kSetCount) * kAxisCount *
+                                                           (1u + 2u * kMaxHarmonics) * kCoefficientSize +
+                                       kTableCrcSize,
+              "kMaxTableImageSize must match the layout (M = 8, 8 sets, f32 body)");
 
 namespace {
 
@@ -48,6 +54,7 @@ static_assert(kOffReserved + kReservedSize == kOffT0, "header layout");
 constexpr double kTwoPi = 6.283185307179586;
 
 constexpr uint64_t kExponentMask = 0x7FF0000000000000ull;
+constexpr uint32_t kExponentMask32 = 0x7F800000u;
 
 uint16_t getU16(const uint8_t* p) {
   return static_cast<uint16_t>((static_cast<unsigned>(p[0]) << 8) | static_cast<unsigned>(p[1]));
@@ -93,7 +100,25 @@ double doubleOf(uint64_t u) {
 
 void putF64(uint8_t* p, double d) { putU64(p, bitsOf(d)); }
 
+uint32_t bitsOf(Coefficient f) {
+  uint32_t u = 0;
+  std::memcpy(&u, &f, sizeof u);
+  return u;
+}
+
+Coefficient coefficientOf(uint32_t u) {
+  Coefficient f = 0.0f;
+  std::memcpy(&f, &u, sizeof f);
+  return f;
+}
+
+void putF32(uint8_t* p, Coefficient f) { putU32(p, bitsOf(f)); }
+
+Coefficient getF32(const uint8_t* p) { return coefficientOf(getU32(p)); }
+
 bool isFiniteBits(uint64_t u) { return (u & kExponentMask) != kExponentMask; }
+
+bool isFiniteBits32(uint32_t u) { return (u & kExponentMask32) != kExponentMask32; }
 
 double absOf(double x) { return x < 0.0 ? -x : x; }
 
@@ -118,7 +143,7 @@ size_t tableImageSize(int harmonics, int n_sets) {
   }
   const size_t values_per_set =
       static_cast<size_t>(kAxisCount) * (1u + 2u * static_cast<size_t>(harmonics));
-  return kTableHeaderSize + static_cast<size_t>(n_sets) * values_per_set * 8u + kTableCrcSize;
+  return kTableHeaderSize + static_cast<size_t>(n_sets) * values_per_set * kCoefficientSize + kTableCrcSize;
 }
 
 TableStatus validateTable(const uint8_t* image, size_t length, uint16_t* table_id) {
@@ -180,14 +205,16 @@ TableStatus validateTable(const uint8_t* image, size_t length, uint16_t* table_i
     return TableStatus::BadWindow;
   }
 
-  // 13. NotFinite: any f64 of header or body (the body is f64 only).
+  // 13. NotFinite: any f64 of the header or f32 of the body (the body is f32 only).
   bool finite = true;
   const double t0 = readF64(image + kOffT0, finite);
   const double omega0 = readF64(image + kOffOmega0, finite);
   const double cover_start = readF64(image + kOffCoverStart, finite);
   const double cover_length = readF64(image + kOffCoverLength, finite);
-  for (size_t off = kTableHeaderSize; off < crc_offset; off += 8u) {
-    (void)readF64(image + off, finite);
+  for (size_t off = kTableHeaderSize; off < crc_offset; off += kCoefficientSize) {
+    if (!isFiniteBits32(getU32(image + off))) {
+      finite = false;
+    }
   }
   if (!finite) {
     return TableStatus::NotFinite;
@@ -208,14 +235,14 @@ TableStatus validateTable(const uint8_t* image, size_t length, uint16_t* table_i
       !(cover_length <= kTwoPi)) {
     return TableStatus::BadCoverage;
   }
-  // 16. CoefficientRange: per present set and axis, |a0| + sum_n (|a_n| + |b_n|), summed in
-  // wire order (the body holds the present sets' axes one after the other, 1 + 2M f64 each),
-  // must not exceed kMaxAxisSumArcsec.
+  // 16. CoefficientRange: per present set and axis, |a0| + sum_n (|a_n| + |b_n|), each f32
+  // widened to double (exact) and summed in double in wire order (the body holds the present
+  // sets' axes one after the other, 1 + 2M f32 each), must not exceed kMaxAxisSumArcsec.
   const size_t axis_values = 1u + 2u * static_cast<size_t>(harmonics);
-  for (size_t off = kTableHeaderSize; off < crc_offset; off += 8u * axis_values) {
+  for (size_t off = kTableHeaderSize; off < crc_offset; off += kCoefficientSize * axis_values) {
     double sum = 0.0;
     for (size_t k = 0; k < axis_values; ++k) {
-      sum += absOf(doubleOf(getU64(image + off + 8u * k)));
+      sum += absOf(static_cast<double>(getF32(image + off + kCoefficientSize * k)));
     }
     if (sum > kMaxAxisSumArcsec) {
       return TableStatus::CoefficientRange;
@@ -255,13 +282,13 @@ TableStatus decodeTable(const uint8_t* image, size_t length, CoefficientTable& o
     }
     for (int ax = 0; ax < kAxisCount; ++ax) {
       AxisCoefficients& c = out.sets[s].axis[ax];
-      c.a0_arcsec = doubleOf(getU64(image + off));
-      off += 8u;
+      c.a0_arcsec = getF32(image + off);
+      off += kCoefficientSize;
       for (int n = 0; n < static_cast<int>(harmonics); ++n) {
-        c.a_arcsec[n] = doubleOf(getU64(image + off));
-        off += 8u;
-        c.b_arcsec[n] = doubleOf(getU64(image + off));
-        off += 8u;
+        c.a_arcsec[n] = getF32(image + off);
+        off += kCoefficientSize;
+        c.b_arcsec[n] = getF32(image + off);
+        off += kCoefficientSize;
       }
     }
   }
@@ -305,13 +332,13 @@ size_t encodeTable(const CoefficientTable& table, uint8_t* buf, size_t cap) {
     }
     for (int ax = 0; ax < kAxisCount; ++ax) {
       const AxisCoefficients& c = table.sets[s].axis[ax];
-      putF64(buf + off, c.a0_arcsec);
-      off += 8u;
+      putF32(buf + off, c.a0_arcsec);
+      off += kCoefficientSize;
       for (int n = 0; n < harmonics; ++n) {
-        putF64(buf + off, c.a_arcsec[n]);
-        off += 8u;
-        putF64(buf + off, c.b_arcsec[n]);
-        off += 8u;
+        putF32(buf + off, c.a_arcsec[n]);
+        off += kCoefficientSize;
+        putF32(buf + off, c.b_arcsec[n]);
+        off += kCoefficientSize;
       }
     }
   }

@@ -1,5 +1,7 @@
-// Coefficient-table image format v1 (docs/icd/coefficient-table.md): the decoded form, and the
-// one codec for it (encode: ground tools and table dump; decode + validate: board).
+// Coefficient-table image format v2 (docs/icd/coefficient-table.md): the decoded form, and the
+// one codec for it (encode: ground tools and table dump; decode + validate: board). v2: the body
+// coefficients are IEEE-754 binary32 instead of v1's binary64, which halves the decoded table,
+// the raw image buffer and the uplink volume (docs/design/table.md, "binary32 coefficients").
 // Requirement IDs: docs/design/table.md (TBL-xxx).
 #pragma once
 
@@ -24,11 +26,21 @@ enum class PhaseSource : uint8_t {
   ArgumentOfLatitude = 1 // u from the GPS ECEF state     (BRIEF: does not drift with the period)
 };
 
+// A table coefficient [arcsec]: binary32, the wire type (format v2), so that the decoded table
+// holds exactly the numbers of the image and a dump re-encodes bit for bit.
+typedef float Coefficient;
+
+// The one rounding of a ground-computed coefficient to the table's binary32 (round to nearest
+// even): every ground tool that fills a CoefficientTable goes through it, so the numbers the
+// simulator, the fit and the board use are the same. Values beyond the binary32 range become
+// +-infinity (refused by the validator: NotFinite).
+inline Coefficient toCoefficient(double arcsec) { return static_cast<Coefficient>(arcsec); }
+
 // One axis: a0 + sum_{n=1..M} (a[n-1] cos(n u) + b[n-1] sin(n u)) [arcsec]. Unused harmonics are 0.
 struct AxisCoefficients {
-  double a0_arcsec;
-  double a_arcsec[kMaxHarmonics];
-  double b_arcsec[kMaxHarmonics];
+  Coefficient a0_arcsec;
+  Coefficient a_arcsec[kMaxHarmonics];
+  Coefficient b_arcsec[kMaxHarmonics];
 };
 
 struct DatumSet {
@@ -75,9 +87,10 @@ constexpr double kMaxAxisSumArcsec = 3600.0;  // bounds every correction angle t
 
 // Image layout constants (docs/icd/coefficient-table.md).
 constexpr uint32_t kTableMagic = 0x4C464554u;  // "LFET" as the 4 big-endian bytes 4C 46 45 54
-constexpr uint16_t kTableFormatVersion = 1;
+constexpr uint16_t kTableFormatVersion = 2;  // v1 (f64 body) is refused: BadVersion
 constexpr size_t kTableHeaderSize = 64;        // fixed header, reserved bytes included
 constexpr size_t kTableCrcSize = 4;            // CRC-32 trailer (table/crc32.hpp)
+constexpr size_t kCoefficientSize = 4;         // f32 per body value
 constexpr double kMaxOmega0RadS = 0.01;        // Time phase: omega0 in (0, kMaxOmega0RadS]
 
 // Bit of a set in CoefficientTable::set_mask.
@@ -94,10 +107,10 @@ constexpr int setCount(uint8_t mask) {
 }
 
 // Bytes of an image with M harmonics and n_sets present sets:
-// kTableHeaderSize + n_sets * 3 * (1 + 2 M) * 8 + kTableCrcSize; 0 if M is outside
+// kTableHeaderSize + n_sets * 3 * (1 + 2 M) * 4 + kTableCrcSize; 0 if M is outside
 // 0..kMaxHarmonics or n_sets outside 0..kSetCount.
 size_t tableImageSize(int harmonics, int n_sets);
-constexpr size_t kMaxTableImageSize = 64 + 8 * 3 * (1 + 2 * 8) * 8 + 4;  // upper bound for buffers
+constexpr size_t kMaxTableImageSize = 64 + 8 * 3 * (1 + 2 * 8) * 4 + 4;  // 1,700: upper bound for buffers
 
 // Decode and validate an image. On Ok, out holds the table; otherwise out is unchanged.
 TableStatus decodeTable(const uint8_t* image, size_t length, CoefficientTable& out);

@@ -103,7 +103,7 @@ struct TableServiceStatus {
 class TableService {
  public:
   static constexpr int kMaxEvents = 8;
-  static constexpr uint16_t kMinDumpSegmentBytes = 64;  // bounds a dump to <= 53 TM packets
+  static constexpr uint16_t kMinDumpSegmentBytes = 64;  // bounds a dump to <= 27 TM packets
 
   TableService();
 

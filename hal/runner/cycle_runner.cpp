@@ -196,7 +196,7 @@ void CycleRunner::sendDump(double t_s, const TableCommand& cmd) {
   }
   const size_t seg = cmd.dump_segment_bytes < kMaxLoadSegmentBytes ? cmd.dump_segment_bytes
                                                                   : kMaxLoadSegmentBytes;
-  for (size_t off = 0; off < length; off += seg) {  // <= 3332 / 64 = 53 segments
+  for (size_t off = 0; off < length; off += seg) {  // <= ceil(1700 / 64) = 27 segments
     DumpTm d{};
     d.seq_count = nextSeq(dump_seq_);
     d.t_s = t_s;

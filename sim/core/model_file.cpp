@@ -72,10 +72,10 @@ CoefficientTable loadModelFile(const std::string& path) {
                          " numbers [a0, a1, b1, ...] (arcsec)");
         }
         AxisCoefficients& ax = t.sets[id].axis[a];
-        ax.a0_arcsec = c[0].get<double>();
+        ax.a0_arcsec = toCoefficient(c[0].get<double>());
         for (int n = 1; n <= m; ++n) {
-          ax.a_arcsec[n - 1] = c[static_cast<size_t>(2 * n - 1)].get<double>();
-          ax.b_arcsec[n - 1] = c[static_cast<size_t>(2 * n)].get<double>();
+          ax.a_arcsec[n - 1] = toCoefficient(c[static_cast<size_t>(2 * n - 1)].get<double>());
+          ax.b_arcsec[n - 1] = toCoefficient(c[static_cast<size_t>(2 * n)].get<double>());
         }
       }
     }
@@ -101,10 +101,10 @@ void saveModelFile(const std::string& path, const CoefficientTable& t) {
     if (!((t.set_mask >> k) & 1u)) continue;
     for (int a = 0; a < 3; ++a) {
       const AxisCoefficients& ax = t.sets[k].axis[a];
-      nlohmann::json c = nlohmann::json::array({ax.a0_arcsec});
+      nlohmann::json c = nlohmann::json::array({static_cast<double>(ax.a0_arcsec)});
       for (int n = 1; n <= t.harmonics; ++n) {
-        c.push_back(ax.a_arcsec[n - 1]);
-        c.push_back(ax.b_arcsec[n - 1]);
+        c.push_back(static_cast<double>(ax.a_arcsec[n - 1]));
+        c.push_back(static_cast<double>(ax.b_arcsec[n - 1]));
       }
       j["sets"][kSetNames[k]][kAxisNames[a]] = c;
     }

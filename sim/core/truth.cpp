@@ -86,7 +86,7 @@ CoefficientTable harmonicTable(const DatumTruth& truth,
       AxisCoefficients& c = t.sets[si].axis[a];
       double sum = 0.0;
       for (int k = 0; k < kGrid; ++k) sum += f[si][a][k];
-      c.a0_arcsec = sum / kGrid;
+      c.a0_arcsec = toCoefficient(sum / kGrid);
       for (int n = 1; n <= kMaxHarmonics; ++n) {
         double ca = 0.0, sb = 0.0;
         for (int k = 0; k < kGrid; ++k) {
@@ -94,8 +94,8 @@ CoefficientTable harmonicTable(const DatumTruth& truth,
           ca += f[si][a][k] * std::cos(n * u);
           sb += f[si][a][k] * std::sin(n * u);
         }
-        c.a_arcsec[n - 1] = 2.0 * ca / kGrid;
-        c.b_arcsec[n - 1] = 2.0 * sb / kGrid;
+        c.a_arcsec[n - 1] = toCoefficient(2.0 * ca / kGrid);
+        c.b_arcsec[n - 1] = toCoefficient(2.0 * sb / kGrid);
       }
     }
   }

@@ -42,6 +42,8 @@ class DatumTruth {
 // Harmonic analysis (M = kMaxHarmonics, exact for band-limited inputs up to harmonic 31) of the
 // datum conversions of installation(u) over one orbit, as a table: argument-of-latitude phase,
 // sets AB, AC, BC, A, B, C (those other than the reference) and Ext. Window and id left to the caller.
+// The coefficients are computed in double and rounded once to the table's binary32 (toCoefficient):
+// the table the simulator writes is exactly the one the board applies.
 CoefficientTable harmonicTable(const DatumTruth& truth,
                                const std::function<TrueInstallation(double u_rad)>& installation);
 

@@ -41,10 +41,10 @@ class BoardModel {
   BoardModel(const std::array<std::vector<double>, 3>& c, int harmonics) : set_(), m_(harmonics) {
     for (int a = 0; a < 3; ++a) {
       AxisCoefficients& ax = set_.axis[a];
-      ax.a0_arcsec = c[a].empty() ? 0.0 : c[a][0];
+      ax.a0_arcsec = toCoefficient(c[a].empty() ? 0.0 : c[a][0]);
       for (int n = 1; n <= m_ && 2 * n < static_cast<int>(c[a].size()); ++n) {
-        ax.a_arcsec[n - 1] = c[a][static_cast<size_t>(2 * n - 1)];
-        ax.b_arcsec[n - 1] = c[a][static_cast<size_t>(2 * n)];
+        ax.a_arcsec[n - 1] = toCoefficient(c[a][static_cast<size_t>(2 * n - 1)]);
+        ax.b_arcsec[n - 1] = toCoefficient(c[a][static_cast<size_t>(2 * n)]);
       }
     }
   }
@@ -283,10 +283,10 @@ InternalFitResult fitInternal(const InternalSeries& series, const InternalFitOpt
       ax.residual_rms_arcsec = r.fit.residual_rms[a];
       ax.robust_sigma_arcsec = r.sigma[a];
       ax.flagged = r.flagged[a];
-      d.axis[a].a0_arcsec = ax.coefficients[0];
+      d.axis[a].a0_arcsec = toCoefficient(ax.coefficients[0]);
       for (int n = 1; n <= m; ++n) {
-        d.axis[a].a_arcsec[n - 1] = ax.coefficients[static_cast<size_t>(2 * n - 1)];
-        d.axis[a].b_arcsec[n - 1] = ax.coefficients[static_cast<size_t>(2 * n)];
+        d.axis[a].a_arcsec[n - 1] = toCoefficient(ax.coefficients[static_cast<size_t>(2 * n - 1)]);
+        d.axis[a].b_arcsec[n - 1] = toCoefficient(ax.coefficients[static_cast<size_t>(2 * n)]);
       }
     }
     t.set_mask = static_cast<uint8_t>(t.set_mask | setBit(f.id));

@@ -48,16 +48,16 @@ void checkAccepted(const uint8_t* data, size_t size, const CoefficientTable& t) 
         FUZZ_CHECK(allZero(&c, sizeof c));
         continue;
       }
-      double sum = std::fabs(c.a0_arcsec);
+      double sum = std::fabs(static_cast<double>(c.a0_arcsec));
       FUZZ_CHECK(std::isfinite(c.a0_arcsec));
       for (int n = 0; n < kMaxHarmonics; ++n) {
         if (n >= t.harmonics) {
-          FUZZ_CHECK(allZero(&c.a_arcsec[n], sizeof(double)) && allZero(&c.b_arcsec[n], sizeof(double)));
+          FUZZ_CHECK(allZero(&c.a_arcsec[n], sizeof c.a_arcsec[n]) && allZero(&c.b_arcsec[n], sizeof c.b_arcsec[n]));
           continue;
         }
         FUZZ_CHECK(std::isfinite(c.a_arcsec[n]) && std::isfinite(c.b_arcsec[n]));
-        sum += std::fabs(c.a_arcsec[n]);
-        sum += std::fabs(c.b_arcsec[n]);
+        sum += std::fabs(static_cast<double>(c.a_arcsec[n]));
+        sum += std::fabs(static_cast<double>(c.b_arcsec[n]));
       }
       FUZZ_CHECK(sum <= kMaxAxisSumArcsec);
     }

@@ -200,10 +200,10 @@ CoefficientTable table(int harmonics, uint8_t mask, Pair reference, PhaseSource 
     if (((mask >> s) & 1) == 0) continue;
     for (int ax = 0; ax < kAxisCount; ++ax) {
       AxisCoefficients& c = t.sets[s].axis[ax];
-      c.a0_arcsec = 10.0 * (s + 1) - 7.5 * ax;
+      c.a0_arcsec = toCoefficient(10.0 * (s + 1) - 7.5 * ax);
       for (int n = 0; n < harmonics; ++n) {
-        c.a_arcsec[n] = (5.0 + s - ax) / (n + 1);
-        c.b_arcsec[n] = -(3.0 + ax) / (n + 2);
+        c.a_arcsec[n] = toCoefficient((5.0 + s - ax) / (n + 1));
+        c.b_arcsec[n] = toCoefficient(-(3.0 + ax) / (n + 2));
       }
     }
   }

@@ -26,7 +26,7 @@ while read -r t; do
   log="$build/logs/$t.log"
   mkdir -p "$corpus" "$artifacts" "$(dirname "$log")"
   # One job, one worker: the machine's two cores are shared. -max_len covers the largest seed
-  # (a table of M = 8 with every set: 2,924 octets; streams of a few packets).
+  # (a table of M = 8 with every set: 1,496 octets; streams of a few packets).
   "$build/bin/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
       -max_len=8192 -print_final_stats=1 -artifact_prefix="$artifacts" \
       "$corpus" "$src/$t" >"$log" 2>&1

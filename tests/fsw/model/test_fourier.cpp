@@ -253,8 +253,8 @@ TEST(Fourier, HarmonicsOrderDecidesM) {
   DatumSet b = a;
   for (int axis = 0; axis < kAxisCount; ++axis) {
     for (int n = 3; n < kMaxHarmonics; ++n) {
-      b.axis[axis].a_arcsec[n] = 1e300;  // must not be read with M = 3
-      b.axis[axis].b_arcsec[n] = -1e300;
+      b.axis[axis].a_arcsec[n] = 3.0e38f;  // must not be read with M = 3
+      b.axis[axis].b_arcsec[n] = -3.0e38f;
     }
   }
   const DatumSet* sa[1] = {&a};

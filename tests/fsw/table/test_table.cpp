@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -28,6 +29,12 @@ using Image = std::vector<uint8_t>;
 uint64_t bitsOf(double d) {
   uint64_t u = 0;
   std::memcpy(&u, &d, sizeof u);
+  return u;
+}
+
+uint32_t bitsOf(float f) {
+  uint32_t u = 0;
+  std::memcpy(&u, &f, sizeof u);
   return u;
 }
 
@@ -74,10 +81,10 @@ CoefficientTable makeTable(int harmonics, uint8_t mask, Pair reference, uint64_t
     }
     for (int ax = 0; ax < kAxisCount; ++ax) {
       AxisCoefficients& c = t.sets[s].axis[ax];
-      c.a0_arcsec = 25.0 * rng.unit();
+      c.a0_arcsec = toCoefficient(25.0 * rng.unit());
       for (int n = 0; n < harmonics; ++n) {
-        c.a_arcsec[n] = 15.0 * rng.unit() / (n + 1);
-        c.b_arcsec[n] = 15.0 * rng.unit() / (n + 1);
+        c.a_arcsec[n] = toCoefficient(15.0 * rng.unit() / (n + 1));
+        c.b_arcsec[n] = toCoefficient(15.0 * rng.unit() / (n + 1));
       }
     }
   }
@@ -144,12 +151,12 @@ CoefficientTable canonical(const CoefficientTable& t) {
     for (int ax = 0; ax < kAxisCount; ++ax) {
       AxisCoefficients& a = c.sets[s].axis[ax];
       if (!here) {
-        a.a0_arcsec = 0.0;
+        a.a0_arcsec = 0.0f;
       }
       for (int n = 0; n < kMaxHarmonics; ++n) {
         if (!here || n >= t.harmonics) {
-          a.a_arcsec[n] = 0.0;
-          a.b_arcsec[n] = 0.0;
+          a.a_arcsec[n] = 0.0f;
+          a.b_arcsec[n] = 0.0f;
         }
       }
     }
@@ -204,9 +211,11 @@ TEST_GROUP(TableFormat){};
 TEST(TableFormat, ImageSize) {
   UNSIGNED_LONGS_EQUAL(64u, kTableHeaderSize);
   UNSIGNED_LONGS_EQUAL(68u, tableImageSize(0, 0));
-  UNSIGNED_LONGS_EQUAL(212u, tableImageSize(1, 2));         // ICD example 1
-  UNSIGNED_LONGS_EQUAL(116u, tableImageSize(0, 2));         // ICD example 2
-  UNSIGNED_LONGS_EQUAL(64u + 7u * 3u * 17u * 8u + 4u, tableImageSize(8, 7));
+  UNSIGNED_LONGS_EQUAL(140u, tableImageSize(1, 2));         // ICD example 1
+  UNSIGNED_LONGS_EQUAL(92u, tableImageSize(0, 2));          // ICD example 2
+  UNSIGNED_LONGS_EQUAL(64u + 7u * 3u * 17u * 4u + 4u, tableImageSize(8, 7));
+  UNSIGNED_LONGS_EQUAL(1496u, tableImageSize(8, 7));        // the largest valid image
+  UNSIGNED_LONGS_EQUAL(1700u, kMaxTableImageSize);          // 64 + 8 * 3 * 17 * 4 + 4
   UNSIGNED_LONGS_EQUAL(kMaxTableImageSize, tableImageSize(kMaxHarmonics, kSetCount));
   UNSIGNED_LONGS_EQUAL(0u, tableImageSize(-1, 1));
   UNSIGNED_LONGS_EQUAL(0u, tableImageSize(kMaxHarmonics + 1, 1));
@@ -230,17 +239,19 @@ TEST(TableFormat, HeaderOffsetsBigEndian) {
   t.ext_cover_start_rad = 1.0;   // 3F F0 00 00 00 00 00 00
   t.ext_cover_length_rad = 2.0;  // 40 00 00 00 00 00 00 00
   const Image img = encode(t);
-  UNSIGNED_LONGS_EQUAL(308u, img.size());  // 64 + 2 sets x 3 axes x 5 values x 8 + 4 = 0x134
+  UNSIGNED_LONGS_EQUAL(188u, img.size());  // 64 + 2 sets x 3 axes x 5 values x 4 + 4 = 0xBC
   const uint8_t expected[64] = {
-      'L', 'F', 'E', 'T', 0x00, 0x01, 0xA1, 0xB2, 0x00, 0x00, 0x01, 0x34, 0x01, 0x02, 0x03, 0x04,
+      'L', 'F', 'E', 'T', 0x00, 0x02, 0xA1, 0xB2, 0x00, 0x00, 0x00, 0xBC, 0x01, 0x02, 0x03, 0x04,
       0x05, 0x06, 0x07, 0x08, 0x09, 0x0A, 0x0B, 0x0C, 0x02, 0x01, 0x02, 0x09, 0x00, 0x00, 0x00, 0x00,
       0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
       0x3F, 0xF0, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x40, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00};
   MEMCMP_EQUAL(expected, img.data(), 64);
-  // Body starts with set AB, yaw, a0 (big-endian IEEE-754 bits).
-  const uint64_t a0 = bitsOf(t.sets[0].axis[0].a0_arcsec);
-  for (int i = 0; i < 8; ++i) {
-    UNSIGNED_LONGS_EQUAL(static_cast<uint8_t>(a0 >> (56 - 8 * i)), img[64 + static_cast<size_t>(i)]);
+  // Body starts with set AB, yaw, a0 (big-endian IEEE-754 binary32 bits), then yaw a1.
+  const uint32_t a0 = bitsOf(t.sets[0].axis[0].a0_arcsec);
+  const uint32_t a1 = bitsOf(t.sets[0].axis[0].a_arcsec[0]);
+  for (int i = 0; i < 4; ++i) {
+    UNSIGNED_LONGS_EQUAL(static_cast<uint8_t>(a0 >> (24 - 8 * i)), img[64 + static_cast<size_t>(i)]);
+    UNSIGNED_LONGS_EQUAL(static_cast<uint8_t>(a1 >> (24 - 8 * i)), img[68 + static_cast<size_t>(i)]);
   }
   // Trailer: CRC-32 of everything before it, big-endian.
   const uint32_t crc = crc32(img.data(), img.size() - 4);
@@ -316,14 +327,15 @@ TEST(TableRoundTrip, TimeSourceAndSpecialValues) {
   t.omega0_rad_s = kMaxOmega0RadS;  // upper limit is inclusive
   t.ext_cover_start_rad = -0.0;     // -0.0 >= 0 holds: accepted and kept as -0.0
   t.ext_cover_length_rad = 6.283185307179586;  // exactly the 2 pi literal: inclusive
-  t.sets[1].axis[0].a0_arcsec = -0.0;
-  t.sets[1].axis[1].a_arcsec[0] = 4.9406564584124654e-324;  // smallest subnormal
-  t.sets[1].axis[2].b_arcsec[1] = -2.2250738585072014e-308;
-  t.sets[5].axis[0].a0_arcsec = 3600.0;  // the axis sum limit, inclusive
-  t.sets[5].axis[0].a_arcsec[0] = 0.0;
-  t.sets[5].axis[0].b_arcsec[0] = 0.0;
-  t.sets[5].axis[0].a_arcsec[1] = 0.0;
-  t.sets[5].axis[0].b_arcsec[1] = 0.0;
+  t.sets[1].axis[0].a0_arcsec = -0.0f;
+  t.sets[1].axis[1].a_arcsec[0] = std::numeric_limits<float>::denorm_min();  // smallest subnormal
+  t.sets[1].axis[2].b_arcsec[1] = -std::numeric_limits<float>::min();        // smallest normal
+  t.sets[1].axis[2].a_arcsec[1] = std::nextafter(100.0f, 0.0f);              // full mantissa
+  t.sets[5].axis[0].a0_arcsec = 3600.0f;  // the axis sum limit, inclusive
+  t.sets[5].axis[0].a_arcsec[0] = 0.0f;
+  t.sets[5].axis[0].b_arcsec[0] = 0.0f;
+  t.sets[5].axis[0].a_arcsec[1] = 0.0f;
+  t.sets[5].axis[0].b_arcsec[1] = 0.0f;
   t.table_id = 0;  // allowed (ICD "table_id"): TM tells "no table" by the kNoTable flag
   const Image img = encode(t);
   CoefficientTable dec;
@@ -339,13 +351,13 @@ TEST(TableRoundTrip, EntriesBeyondMAndAbsentSetsIgnored) {
   for (int s = 0; s < kSetCount; ++s) {
     for (int ax = 0; ax < kAxisCount; ++ax) {
       for (int n = 2; n < kMaxHarmonics; ++n) {
-        dirty.sets[s].axis[ax].a_arcsec[n] = std::nan("");
-        dirty.sets[s].axis[ax].b_arcsec[n] = 1e300;
+        dirty.sets[s].axis[ax].a_arcsec[n] = std::nanf("");
+        dirty.sets[s].axis[ax].b_arcsec[n] = std::numeric_limits<float>::infinity();
       }
     }
   }
-  dirty.sets[static_cast<int>(SetId::A)].axis[1].a0_arcsec = std::nan("");
-  dirty.sets[static_cast<int>(SetId::BC)].axis[2].a0_arcsec = 1e9;
+  dirty.sets[static_cast<int>(SetId::A)].axis[1].a0_arcsec = std::nanf("");
+  dirty.sets[static_cast<int>(SetId::BC)].axis[2].a0_arcsec = 1e9f;
   CHECK(encode(clean) == encode(dirty));
   STATUS_EQUAL(TableStatus::Ok, decode(encode(dirty)));
 }
@@ -378,7 +390,7 @@ TEST(TableValidation, MagicAndVersion) {
     reseal(img);
     STATUS_EQUAL(TableStatus::BadMagic, decode(img));
   }
-  const uint8_t versions[][2] = {{0, 0}, {0, 2}, {1, 1}, {0xFF, 0xFF}};
+  const uint8_t versions[][2] = {{0, 0}, {0, 1}, {0, 3}, {2, 0}, {0xFF, 0xFF}};
   for (const auto& v : versions) {
     Image img = encode(base);
     img[4] = v[0];
@@ -386,6 +398,57 @@ TEST(TableValidation, MagicAndVersion) {
     reseal(img);
     STATUS_EQUAL(TableStatus::BadVersion, decode(img));
   }
+}
+
+// TBL-005 (3): a format version 1 image (binary64 body) is refused as it stands, CRC intact:
+// example 1 of the v1 ICD (git history of docs/icd/coefficient-table.md), 212 bytes.
+TEST(TableValidation, Version1ImageRefused) {
+  Image v1 = {0x4C, 0x46, 0x45, 0x54, 0x00, 0x01, 0x00, 0x2A, 0x00, 0x00, 0x00, 0xD4, 0x53, 0x72, 0x4E, 0x00,
+              0x53, 0x73, 0x9F, 0x80, 0x53, 0x9B, 0x2C, 0x80, 0x02, 0x01, 0x01, 0x81, 0x00, 0x00, 0x00, 0x00};
+  v1.resize(48, 0x00);  // t0, omega0: +0.0
+  const uint8_t f64[][2] = {{0x3F, 0xF4}, {0x40, 0x08},                 // cover start 1.25, length 3
+                            {0xC0, 0x04}, {0x40, 0x13}, {0xC0, 0x09},   // AB yaw -2.5 4.75 -3.125
+                            {0x40, 0x14}, {0x40, 0x1A}, {0x40, 0x02},   // AB roll 5 6.5 2.25
+                            {0x40, 0x04}, {0xC0, 0x10}, {0x40, 0x0C},   // AB pitch 2.5 -4 3.5
+                            {0x40, 0x1E}, {0x40, 0x0A}, {0xC0, 0x12},   // Ext yaw 7.5 3.25 -4.5
+                            {0xC0, 0x14}, {0x40, 0x23}, {0x40, 0x18},   // Ext roll -5 9.75 6
+                            {0x40, 0x39}, {0xC0, 0x29}, {0x40, 0x20}};  // Ext pitch 25 -12.5 8.25
+  for (const auto& d : f64) {
+    v1.push_back(d[0]);
+    v1.push_back(d[1]);
+    v1.resize(v1.size() + 6, 0x00);
+  }
+  v1[48 + 15 * 8 + 2] = 0x80;  // 9.75 = 40 23 80 00 .., 8.25 = 40 20 80 00 ..
+  v1[48 + 19 * 8 + 2] = 0x80;
+  for (uint8_t b : {uint8_t{0xEF}, uint8_t{0x66}, uint8_t{0x44}, uint8_t{0xE5}}) v1.push_back(b);
+  UNSIGNED_LONGS_EQUAL(212u, v1.size());
+  UNSIGNED_LONGS_EQUAL(0xEF6644E5u, crc32(v1.data(), 208));  // the v1 ICD's CRC: bytes as listed
+  STATUS_EQUAL(TableStatus::BadVersion, decode(v1));
+  // Relabelled version 2 (CRC resealed), the v1 layout is no v2 image either: 212 octets is not
+  // the v2 size of M = 1 with two sets (140).
+  v1[5] = 2;
+  reseal(v1);
+  STATUS_EQUAL(TableStatus::LengthMismatch, decode(v1));
+}
+
+// TBL-016: toCoefficient rounds to the nearest binary32 once: for |x| <= 100" the absolute error
+// is at most half a binary32 ulp in [64, 128), 2^-18" = 3.81e-6" (docs/design/table.md).
+TEST(TableFormat, Binary32RoundingBound) {
+  Rng rng{0xF10A7ull};
+  double worst = 0.0;
+  for (int i = 0; i < 100000; ++i) {
+    const double x = 100.0 * rng.unit();
+    const double err = std::fabs(static_cast<double>(toCoefficient(x)) - x);
+    worst = err > worst ? err : worst;
+    CHECK(err <= std::ldexp(1.0, -18));
+    // nearest: neither neighbour of the rounded value is closer
+    const float r = toCoefficient(x);
+    CHECK(std::fabs(static_cast<double>(std::nextafter(r, 1e30f)) - x) >= err);
+    CHECK(std::fabs(static_cast<double>(std::nextafter(r, -1e30f)) - x) >= err);
+  }
+  CHECK(worst > 3.7e-6);  // the bound is reached (values in [64, 100])
+  CHECK(toCoefficient(0.1) == 0.1f);
+  CHECK(toCoefficient(1e39) == std::numeric_limits<float>::infinity());
 }
 
 // TBL-005 (4, 6): length field vs bytes received, and vs what M and the mask imply.
@@ -512,20 +575,21 @@ TEST(TableValidation, NotFinite) {
     t.ext_cover_length_rad = b;
     STATUS_EQUAL(TableStatus::NotFinite, statusOf(t));
     t = base;
-    t.sets[0].axis[0].a0_arcsec = b;  // first body value
+    t.sets[0].axis[0].a0_arcsec = static_cast<float>(b);  // first body value
     STATUS_EQUAL(TableStatus::NotFinite, statusOf(t));
     t = base;
-    t.sets[7].axis[2].b_arcsec[0] = b;  // last body value
+    t.sets[7].axis[2].b_arcsec[0] = static_cast<float>(b);  // last body value
     STATUS_EQUAL(TableStatus::NotFinite, statusOf(t));
   }
-  // A NaN bit pattern patched into the image directly (quiet and signalling).
-  for (uint64_t pattern : {0x7FF8000000000000ull, 0x7FF0000000000001ull, 0xFFF0000000000000ull}) {
+  // A binary32 NaN or infinity patched into the body directly (quiet, signalling, -infinity), and
+  // the largest finite binary32, which passes this check (and fails the range check).
+  for (uint32_t pattern : {0x7FC00000u, 0x7F800001u, 0xFF800000u, 0x7F7FFFFFu}) {
     Image img = encode(base);
-    for (int i = 0; i < 8; ++i) {
-      img[64 + 8 + static_cast<size_t>(i)] = static_cast<uint8_t>(pattern >> (56 - 8 * i));
+    for (int i = 0; i < 4; ++i) {
+      img[64 + 4 + static_cast<size_t>(i)] = static_cast<uint8_t>(pattern >> (24 - 8 * i));
     }
     reseal(img);
-    STATUS_EQUAL(TableStatus::NotFinite, decode(img));
+    STATUS_EQUAL(pattern == 0x7F7FFFFFu ? TableStatus::CoefficientRange : TableStatus::NotFinite, decode(img));
   }
 }
 
@@ -590,17 +654,21 @@ TEST(TableValidation, BadCoverage) {
 TEST(TableValidation, CoefficientRange) {
   CoefficientTable t = base;
   AxisCoefficients& c = t.sets[7].axis[2];  // Ext pitch: the last axis in the image
-  c.a0_arcsec = -1800.0;
-  c.a_arcsec[0] = 1000.0;
-  c.b_arcsec[0] = -800.0;  // sum exactly 3600: allowed
+  c.a0_arcsec = -1800.0f;
+  c.a_arcsec[0] = 1000.0f;
+  c.b_arcsec[0] = -800.0f;  // sum exactly 3600: allowed
   STATUS_EQUAL(TableStatus::Ok, statusOf(t));
-  c.b_arcsec[0] = -800.000001;  // 1 micro-arcsec above (the sum is a double, rounded per add)
+  c.b_arcsec[0] = std::nextafter(-800.0f, -1000.0f);  // one binary32 ulp (6.1e-5") above
   STATUS_EQUAL(TableStatus::CoefficientRange, statusOf(t));
   t = base;
-  t.sets[0].axis[1].a0_arcsec = -3600.5;
+  t.sets[0].axis[1].a0_arcsec = -3600.5f;
   STATUS_EQUAL(TableStatus::CoefficientRange, statusOf(t));
   t = base;
-  t.sets[3].axis[0].a_arcsec[0] = 1e300;
+  t.sets[3].axis[0].a_arcsec[0] = 3.0e38f;  // finite binary32, far out of range
+  STATUS_EQUAL(TableStatus::CoefficientRange, statusOf(t));
+  t = base;
+  t.sets[3].axis[0].a_arcsec[0] = 3.0e38f;  // two of them: their sum exceeds binary32 but not the
+  t.sets[3].axis[0].b_arcsec[0] = 3.0e38f;  // double in which it is formed
   STATUS_EQUAL(TableStatus::CoefficientRange, statusOf(t));
 }
 
@@ -649,7 +717,7 @@ TEST(TableValidation, DocumentedOrderBeforeCrc) {
   STATUS_EQUAL(TableStatus::BadMagic, decode(img));
   img[0] = 'L';
   STATUS_EQUAL(TableStatus::BadVersion, decode(img));
-  img[5] = 1;
+  img[5] = 2;
   STATUS_EQUAL(TableStatus::LengthMismatch, decode(img));
   img[11] ^= 0x01;
   STATUS_EQUAL(TableStatus::BadHarmonicCount, decode(img));
@@ -674,7 +742,7 @@ TEST_GROUP(TableCorruption) {
 // pseudo-random non-zero value per position). CRC-32 detects every burst of <= 32 bits, so the
 // expected status is never Ok; most are BadCrc, header bytes may fail earlier checks.
 TEST(TableCorruption, EverySingleByteRejected) {
-  UNSIGNED_LONGS_EQUAL(2924u, img.size());
+  UNSIGNED_LONGS_EQUAL(1496u, img.size());
   STATUS_EQUAL(TableStatus::Ok, decode(img));
   Rng rng{0xC0FFEEull};
   int counts[static_cast<int>(TableStatus::kCount)] = {};
@@ -786,8 +854,8 @@ TEST(TableIcdExample, ExampleDumpsDecodeToListedValues) {
       e.set_mask = 0x81;
       e.ext_cover_start_rad = 1.25;
       e.ext_cover_length_rad = 3.0;
-      const double ab[3][3] = {{-2.5, 4.75, -3.125}, {5.0, 6.5, 2.25}, {2.5, -4.0, 3.5}};
-      const double ex[3][3] = {{7.5, 3.25, -4.5}, {-5.0, 9.75, 6.0}, {25.0, -12.5, 8.25}};
+      const float ab[3][3] = {{-2.5f, 4.75f, -3.125f}, {5.0f, 6.5f, 2.25f}, {2.5f, -4.0f, 3.5f}};
+      const float ex[3][3] = {{7.5f, 3.25f, -4.5f}, {-5.0f, 9.75f, 6.0f}, {25.0f, -12.5f, 8.25f}};
       for (int ax = 0; ax < 3; ++ax) {
         e.sets[0].axis[ax].a0_arcsec = ab[ax][0];
         e.sets[0].axis[ax].a_arcsec[0] = ab[ax][1];
@@ -796,8 +864,8 @@ TEST(TableIcdExample, ExampleDumpsDecodeToListedValues) {
         e.sets[7].axis[ax].a_arcsec[0] = ex[ax][1];
         e.sets[7].axis[ax].b_arcsec[0] = ex[ax][2];
       }
-      UNSIGNED_LONGS_EQUAL(212u, b.bytes.size());
-      UNSIGNED_LONGS_EQUAL(0xEF6644E5u, crc32(b.bytes.data(), 208));  // CRC listed in the ICD
+      UNSIGNED_LONGS_EQUAL(140u, b.bytes.size());
+      UNSIGNED_LONGS_EQUAL(0x8438ABF8u, crc32(b.bytes.data(), 136));  // CRC listed in the ICD
       checkTablesIdentical(e, dec);
     } else if (b.name == "coefficient-table-example-2") {
       saw2 = true;
@@ -815,14 +883,14 @@ TEST(TableIcdExample, ExampleDumpsDecodeToListedValues) {
       e.omega0_rad_s = 0.0011093;
       e.ext_cover_start_rad = 0.0;
       e.ext_cover_length_rad = 6.283185307179586;
-      const double ac[3] = {-3.5, 8.0, 1.5};
-      const double ex[3] = {7.5, -5.0, 25.0};
+      const float ac[3] = {-3.5f, 8.0f, 1.5f};
+      const float ex[3] = {7.5f, -5.0f, 25.0f};
       for (int ax = 0; ax < 3; ++ax) {
         e.sets[1].axis[ax].a0_arcsec = ac[ax];
         e.sets[7].axis[ax].a0_arcsec = ex[ax];
       }
-      UNSIGNED_LONGS_EQUAL(116u, b.bytes.size());
-      UNSIGNED_LONGS_EQUAL(0x956EAC0Eu, crc32(b.bytes.data(), 112));
+      UNSIGNED_LONGS_EQUAL(92u, b.bytes.size());
+      UNSIGNED_LONGS_EQUAL(0x520450F2u, crc32(b.bytes.data(), 88));
       checkTablesIdentical(e, dec);
     }
   }

@@ -68,10 +68,11 @@ TEST(TableService, SegmentsReorderedDuplicatedOverlapping) {
   const std::vector<uint8_t> img = makeImage(9);
   const size_t n = img.size();
   CHECK(send(loadCmd(9, img, n - 100, 100)) == AckReason::Accepted);  // last first
-  CHECK(send(loadCmd(9, img, 0, 1000)) == AckReason::Accepted);
-  CHECK(send(loadCmd(9, img, 0, 1000)) == AckReason::Accepted);       // duplicate
-  CHECK(send(loadCmd(9, img, 900, 999)) == AckReason::Accepted);      // overlaps 900..999
-  CHECK(send(loadCmd(9, img, 1800, n - 1800 - 100)) == AckReason::Accepted);
+  CHECK(send(loadCmd(9, img, 0, 600)) == AckReason::Accepted);
+  CHECK(send(loadCmd(9, img, 0, 600)) == AckReason::Accepted);        // duplicate
+  CHECK(send(loadCmd(9, img, 500, 600)) == AckReason::Accepted);      // overlaps 500..599
+  CHECK_FALSE(svc.bufferState() == BufferState::Complete);            // 1100..1395 missing
+  CHECK(send(loadCmd(9, img, 1000, n - 1000 - 100)) == AckReason::Accepted);  // overlaps 1000..1099
   CHECK(svc.bufferState() == BufferState::Complete);
   CHECK(send(simpleCmd(TcCode::Validate, 9)) == AckReason::Accepted);
 }
@@ -108,8 +109,8 @@ TEST(TableService, InterruptedUploadNeverActivated) {
   CHECK(send(simpleCmd(TcCode::Activate, 3)) == AckReason::Accepted);
   svc.cycleBoundary(kT, comp);
   const std::vector<uint8_t> img = makeImage(4);
-  CHECK(send(loadCmd(4, img, 0, 999)) == AckReason::Accepted);
-  CHECK(send(loadCmd(4, img, 1998, img.size() - 1998)) == AckReason::Accepted);  // 999..1997 missing
+  CHECK(send(loadCmd(4, img, 0, 500)) == AckReason::Accepted);
+  CHECK(send(loadCmd(4, img, 1000, img.size() - 1000)) == AckReason::Accepted);  // 500..999 missing
   CHECK(send(simpleCmd(TcCode::Validate, 4)) == AckReason::Incomplete);
   CHECK(send(simpleCmd(TcCode::Activate, 4)) == AckReason::Incomplete);
   for (int i = 0; i < 10; ++i) CHECK_FALSE(svc.cycleBoundary(kT + i, comp));
@@ -137,8 +138,8 @@ TEST(TableService, OnlyValidatedUnmodifiedBuffersActivate) {
 // UPL-005: every single-bit corruption of an image, loaded segment by segment, fails validation
 // with a table status, and such a buffer cannot be activated.
 TEST(TableService, EverySingleBitCorruptionRejectedThroughUplink) {
-  const std::vector<uint8_t> img = makeImage(6, 2, 0x0Bu);  // AB, AC, A: 64 + 3*3*5*8 + 4 = 428
-  LONGS_EQUAL(428, img.size());
+  const std::vector<uint8_t> img = makeImage(6, 2, 0x0Bu);  // AB, AC, A: 64 + 3*3*5*4 + 4 = 248
+  LONGS_EQUAL(248, img.size());
   for (size_t bit = 0; bit < img.size() * 8; ++bit) {
     std::vector<uint8_t> bad = img;
     bad[bit / 8] ^= static_cast<uint8_t>(1u << (bit % 8));

@@ -76,8 +76,8 @@ const DiagnosticsExpect kDiagnosticsExpect[] = {
 };
 
 // telecommands.md: the table service's TC and TM.
-const uint8_t kSegment[32] = {0x4C, 0x46, 0x45, 0x54, 0x00, 0x01, 0x00, 0x2A, 0x00, 0x00, 0x00,
-                              0xD4, 0x53, 0x72, 0x4E, 0x00, 0x53, 0x73, 0x9F, 0x80, 0x53, 0x9B,
+const uint8_t kSegment[32] = {0x4C, 0x46, 0x45, 0x54, 0x00, 0x02, 0x00, 0x2A, 0x00, 0x00, 0x00,
+                              0x8C, 0x53, 0x72, 0x4E, 0x00, 0x53, 0x73, 0x9F, 0x80, 0x53, 0x9B,
                               0x2C, 0x80, 0x02, 0x01, 0x01, 0x81, 0x00, 0x00, 0x00, 0x00};
 struct TcExpect {
   const char* name;
@@ -93,7 +93,7 @@ TableCommand tc(TcCode code, uint16_t seq, double t, uint16_t id) {
 }
 TableCommand tcLoad() {
   TableCommand c = tc(TcCode::Load, 17, 1400002000.0, 42);
-  c.image_length = 212;
+  c.image_length = 140;
   c.length = 32;
   c.data = kSegment;
   return c;
@@ -143,8 +143,8 @@ StatusTm statusExample() {
   s.status.has_active = true;
   s.status.buffer_state = BufferState::Validated;
   s.status.inactive_table_id = 42;
-  s.status.inactive_image_length = 212;
-  s.status.inactive_bytes_loaded = 212;
+  s.status.inactive_image_length = 140;
+  s.status.inactive_bytes_loaded = 140;
   s.status.activation_pending = true;
   s.status.pending_mode = ActivationMode::AtTime;
   s.status.pending_at_gps_s = 1400003600.0;
@@ -159,7 +159,7 @@ struct DumpTmExpect {
   DumpTm value;
 };
 const DumpTmExpect kDumpTmExpect[] = {
-    {"tm-table-dump-example-1", {3, 1400002004.1, 0, 42, 212, 0, 32, kSegment}}};
+    {"tm-table-dump-example-1", {3, 1400002004.1, 0, 42, 140, 0, 32, kSegment}}};
 
 // ---- extraction ----
 

@@ -58,7 +58,7 @@ TEST(FileNvStore, RestartAndFallbackThroughTheFile) {
   };
   flip(0 * kStoreSlotBytes + 300);  // table 2 went to slot 0 (first save: slot 1)
   restore(1, StoreHealth::OneCopyBad);
-  flip(1 * kStoreSlotBytes + 2000);
+  flip(1 * kStoreSlotBytes + 1000);
   restore(0, StoreHealth::NoValidCopy);
   std::remove(path.c_str());
 }
