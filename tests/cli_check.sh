@@ -59,6 +59,44 @@ grep -q "store_restored=1" "$out/stderr" || { echo "FAIL: restart did not restor
 check 1 "lfe-ground uplink of a corrupted image" "$bin/lfe-ground" uplink --table "$out/corrupt.bin" --out "$out/x.bin"
 grep -q "bad_crc" "$out/stderr" || { echo "FAIL: uplink of a corrupt image not refused as bad_crc"; fail=$((fail + 1)); }
 check 1 "lfe-ground uplink with another table id" "$bin/lfe-ground" uplink --table "$out/rebuilt.bin" --out "$out/x.bin" --table-id 2
+# UPL-018: dump -> from-dump -> uplink -> reload. The board's dump TM of its active table is
+# reassembled on the ground (lfe-ground table from-dump), uplinked to a fresh board and dumped again:
+# the uplinked, the dumped and the reloaded images are byte-identical. A stream without a dump, one
+# with a dump segment the TM decoder refuses (a gap) and another table id are refused by name.
+check 0 "lfe-ground table from-dump --help" "$bin/lfe-ground" table from-dump --help
+dump_cycle() {  # image tc tm: uplink with a DUMP after the activation, replay on a fresh board
+  check 0 "lfe-ground uplink --dump-at ($1)" "$bin/lfe-ground" uplink --table "$1" --out "$2" --max-packet 300 \
+    --start 1400000001 --spacing 0.2 --activate-at 1400000003 --dump-at 1400000003.5
+  check 0 "replay with a DUMP ($2)" "$bin/lfe-sim" replay --telemetry "$out/rec/telemetry.bin" --commands "$2" \
+    --tm "$3" --out "$out/upd.csv" --quiet
+}
+dump_cycle "$out/rebuilt.bin" "$out/tcd.bin" "$out/tmd.bin"
+check 0 "lfe-ground table from-dump" "$bin/lfe-ground" table from-dump --tm "$out/tmd.bin" --out "$out/dumped.bin"
+grep -q "table id 1 (active table)" "$out/stdout" || { echo "FAIL: from-dump summary lacks the table"; cat "$out/stdout"; fail=$((fail + 1)); }
+n=$((n + 1)); cmp -s "$out/dumped.bin" "$out/rebuilt.bin" || { echo "FAIL: the dumped table differs from the uplinked one"; fail=$((fail + 1)); }
+dump_cycle "$out/dumped.bin" "$out/tcr.bin" "$out/tmr.bin"
+check 0 "lfe-ground table from-dump (reloaded)" "$bin/lfe-ground" table from-dump --tm "$out/tmr.bin" --out "$out/reloaded.bin" --table-id 1
+n=$((n + 1)); cmp -s "$out/reloaded.bin" "$out/rebuilt.bin" || { echo "FAIL: the reloaded table's dump differs from the original"; fail=$((fail + 1)); }
+: >"$out/empty-tm.bin"
+check 1 "from-dump of a stream without a dump" "$bin/lfe-ground" table from-dump --tm "$out/empty-tm.bin" --out "$out/x.bin"
+grep -q "no dump of the active table" "$out/stderr" || { echo "FAIL: missing dump not named"; cat "$out/stderr"; fail=$((fail + 1)); }
+check 1 "from-dump of another table id" "$bin/lfe-ground" table from-dump --tm "$out/tmd.bin" --table-id 5 --out "$out/x.bin"
+grep -q "no dump of table 5" "$out/stderr" || { echo "FAIL: absent table id not named"; cat "$out/stderr"; fail=$((fail + 1)); }
+# One octet of the second dump segment flipped: that packet fails its CRC-16, its octets are missing.
+python3 - "$out/tmd.bin" "$out/tm-gap.bin" <<'PY'
+import sys
+s = bytearray(open(sys.argv[1], "rb").read()); at = 0; seen = 0
+while at + 6 <= len(s):
+    apid = ((s[at] & 7) << 8) | s[at + 1]; n = ((s[at + 4] << 8) | s[at + 5]) + 7
+    if apid == 0x134:
+        seen += 1
+        if seen == 2: s[at + 30] ^= 0x40
+    at += n
+open(sys.argv[2], "wb").write(s)
+PY
+check 1 "from-dump with a refused segment" "$bin/lfe-ground" table from-dump --tm "$out/tm-gap.bin" --out "$out/x.bin"
+grep -q "incomplete: 275 octets missing in 1 gap(s): 275..549 (1 dump packet(s) refused by the TM decoder)" "$out/stderr" || {
+  echo "FAIL: gap not reported"; cat "$out/stderr"; fail=$((fail + 1)); }
 # lfe-sim generate and lfe-ground evaluate-internal (GEN, FIT-1xx): help, a bad scenario names the
 # field, a short run writes the documented files, the true model assesses cleanly.
 check 0 "lfe-sim generate --help" "$bin/lfe-sim" generate --help

@@ -90,6 +90,27 @@ int build(const std::string& internal, const std::string& external, unsigned tab
   return 0;
 }
 
+int fromDump(const std::string& tm_path, int table_id, bool inactive, const std::string& out) {
+  const std::vector<uint8_t> tm = lfe::sim::readBinaryFile(tm_path);
+  lfe::sim::DumpedTable d;
+  try {
+    d = lfe::sim::tableFromDumpTm(tm.data(), tm.size(), inactive, table_id);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("'" + tm_path + "': " + e.what());
+  }
+  lfe::CoefficientTable t{};
+  (void)lfe::decodeTable(d.image.data(), d.image.size(), t);  // validated by tableFromDumpTm
+  std::ofstream f(out, std::ios::binary | std::ios::trunc);
+  f.write(reinterpret_cast<const char*>(d.image.data()), static_cast<std::streamsize>(d.image.size()));
+  if (!f) throw std::runtime_error("cannot write '" + out + "'");
+  std::printf("table from-dump: %s, %zu bytes, table id %u (%s), M = %u, %d sets, valid [%" PRIu32 ", %" PRIu32
+              "), from %zu dump segments -> %s\n",
+              tm_path.c_str(), d.image.size(), static_cast<unsigned>(d.table_id), inactive ? "inactive buffer" : "active table",
+              static_cast<unsigned>(t.harmonics), lfe::setCount(t.set_mask), t.valid_from_gps_s, t.valid_until_gps_s,
+              d.packets, out.c_str());
+  return 0;
+}
+
 int show(const std::string& path) {
   const std::vector<uint8_t> img = lfe::sim::readBinaryFile(path);
   lfe::CoefficientTable t{};
@@ -285,6 +306,17 @@ int main(int argc, char** argv) {
   auto* s = table->add_subcommand("show", "print a table image and check it as the board does");
   std::string path;
   s->add_option("TABLE", path, "table image")->required()->check(CLI::ExistingFile);
+  auto* fd = table->add_subcommand("from-dump", "reassemble a table image from the board's dump TM (a TM stream "
+                                                "as `lfe-sim replay --tm` writes it) and check it as the board does");
+  std::string fd_tm, fd_out;
+  int fd_table_id = -1;
+  bool fd_inactive = false;
+  fd->add_option("--tm", fd_tm, "TM stream file (plain packets; dump segments: APID 0x134)")->required()
+      ->check(CLI::ExistingFile);
+  fd->add_option("--out", fd_out, "table image to write (reloadable with lfe-ground uplink --table)")->required();
+  fd->add_option("--table-id", fd_table_id, "the dumped table to take (default: the only one in the stream)")
+      ->check(CLI::Range(0, 65535));
+  fd->add_flag("--inactive", fd_inactive, "take the dump of the inactive buffer (default: the active table)");
   auto* up = app.add_subcommand("uplink", "a table image as a timed telecommand stream: LOAD segments, VALIDATE, "
                                           "ACTIVATE (docs/icd/telecommands.md)");
   std::string up_table, up_out;
@@ -297,6 +329,10 @@ int main(int argc, char** argv) {
   up->add_option("--activate-at", up_activate_at, "[s GPS] activate at this time (default: at the next cycle)")
       ->check(CLI::NonNegativeNumber);
   up->add_option("--table-id", uo.table_id, "expected table id (must equal the image's)")->check(CLI::Range(1, 65535));
+  double up_dump_at = -1.0;
+  up->add_option("--dump-at", up_dump_at, "[s GPS] also a DUMP of the active table released at this time "
+                                          "(after the activation; read it back with table from-dump)")
+      ->check(CLI::NonNegativeNumber);
   up->add_option("--start", uo.start_gps_s, "[s GPS] release time of the first TC")->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   up->add_option("--spacing", uo.spacing_s, "[s] between consecutive TCs")->capture_default_str()
@@ -403,6 +439,8 @@ int main(int argc, char** argv) {
     if (up->parsed()) {
       uo.activate_at = up_activate_at >= 0.0;
       uo.activate_at_gps_s = up_activate_at;
+      uo.dump = up_dump_at >= 0.0;
+      uo.dump_at_gps_s = up_dump_at;
       const std::vector<uint8_t> img = lfe::sim::readBinaryFile(up_table);
       size_t n = 0;
       const std::vector<uint8_t> tc = lfe::sim::buildUplinkStream(img, uo, &n);
@@ -410,13 +448,16 @@ int main(int argc, char** argv) {
       if (!f || std::fwrite(tc.data(), 1, tc.size(), f) != tc.size() || std::fclose(f) != 0) {
         throw std::runtime_error("cannot write '" + up_out + "'");
       }
-      std::printf("uplink: %zu telecommands (%zu LOAD of <= %zu octets, VALIDATE, ACTIVATE %s), %zu octets, "
-                  "released %.1f .. %.1f s GPS -> %s\n", n, n - 2, uo.max_packet_bytes,
+      const size_t n_load = n - (uo.dump ? 3 : 2);
+      std::printf("uplink: %zu telecommands (%zu LOAD of <= %zu octets, VALIDATE, ACTIVATE %s%s), %zu octets, "
+                  "released %.1f .. %.1f s GPS -> %s\n", n, n_load, uo.max_packet_bytes,
                   uo.activate_at ? ("at " + std::to_string(up_activate_at)).c_str() : "at the next cycle",
-                  tc.size(), uo.start_gps_s, uo.start_gps_s + static_cast<double>(n - 1) * uo.spacing_s,
+                  uo.dump ? ", DUMP" : "", tc.size(), uo.start_gps_s,
+                  uo.dump ? uo.dump_at_gps_s : uo.start_gps_s + static_cast<double>(n_load + 1) * uo.spacing_s,
                   up_out.c_str());
       return 0;
     }
+    if (fd->parsed()) return fromDump(fd_tm, fd_table_id, fd_inactive, fd_out);
     if (b->parsed()) return build(internal, external, table_id, from, until, created, out);
     if (s->parsed()) return show(path);
     if (ev->parsed()) return evaluateInternal(ev_truth, ev_model);
