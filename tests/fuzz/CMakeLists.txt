@@ -1,9 +1,9 @@
 # Fuzz targets (docs/design/verification.md). One name per target: fuzz_<name>.cpp holds its
 # LLVMFuzzerTestOneInput and properties, tests/fuzz/<name>/ its seed corpus (written by
-# make_seeds.cpp). Adding a target (e.g. the telecommand decoder): fuzz_<name>.cpp, the name in
-# this list, and its seeds in make_seeds.cpp.
+# make_seeds.cpp). Adding a target: fuzz_<name>.cpp, the name in this list, and its seeds in
+# make_seeds.cpp.
 set(LFE_FUZZ_TARGETS
-  star_sample gps_fix attitude_tm diagnostics_tm space_packet cuc table recorded_stream)
+  star_sample gps_fix attitude_tm diagnostics_tm space_packet cuc table recorded_stream telecommand)
 
 set(LFE_FUZZ_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -16,6 +16,7 @@
 #include "codec/cuc.hpp"
 #include "codec/packets.hpp"
 #include "codec/space_packet.hpp"
+#include "codec/telecommands.hpp"
 #include "table/table.hpp"
 
 namespace {
@@ -230,6 +231,107 @@ void tableSeeds() {
   write("table", "m1_ext_full_cover", encode(full_cover));
 }
 
+// ---- table-service telecommand streams (docs/icd/telecommands.md) ----
+TableCommand tcOf(TcCode code, uint16_t table_id, double t_s, uint16_t seq) {
+  TableCommand c{};
+  c.code = code;
+  c.table_id = table_id;
+  c.t_s = t_s;
+  c.seq_count = seq;
+  c.dump_segment_bytes = 64;
+  return c;
+}
+
+void appendTc(Bytes& to, const TableCommand& c) {
+  Bytes b(kMaxTcBytes);
+  const size_t n = encodeTableCommand(c, b.data(), b.size());
+  if (n == 0) std::exit(2);
+  b.resize(n);
+  append(to, b);
+}
+
+// LOAD of image in segments of seg octets, from the last segment down when reversed.
+void appendLoad(Bytes& to, const Bytes& image, uint16_t table_id, size_t seg, bool reversed, uint16_t& seq) {
+  const size_t count = (image.size() + seg - 1) / seg;
+  for (size_t k = 0; k < count; ++k) {
+    const size_t off = (reversed ? count - 1 - k : k) * seg;
+    TableCommand c = tcOf(TcCode::Load, table_id, 1400000000.0 + 0.1 * seq, seq);
+    c.image_length = static_cast<uint16_t>(image.size());
+    c.offset = static_cast<uint16_t>(off);
+    c.length = static_cast<uint16_t>(image.size() - off < seg ? image.size() - off : seg);
+    c.data = image.data() + off;
+    appendTc(to, c);
+    ++seq;
+  }
+}
+
+void telecommandSeeds() {
+  CoefficientTable t = table(1, setBit(SetId::AB) | setBit(SetId::Ext), Pair::BC, PhaseSource::ArgumentOfLatitude);
+  t.table_id = 42;
+  t.valid_from_gps_s = 1399990000u;
+  const Bytes image = encode(t);  // 140 octets
+  uint16_t seq = 0;
+  auto next = [&](TcCode code, uint16_t id) { const TableCommand c = tcOf(code, id, 1400000000.0 + 0.1 * seq, seq); ++seq; return c; };
+  // The lifecycle: load, validate, activate at the next cycle, dump the active table, status.
+  Bytes life;
+  appendLoad(life, image, 42, 64, false, seq);
+  appendTc(life, next(TcCode::Validate, 42));
+  appendTc(life, next(TcCode::Activate, 42));
+  appendTc(life, next(TcCode::Dump, 0));
+  appendTc(life, next(TcCode::Status, 0));
+  write("telecommand", "lifecycle", life);
+  // Reversed segments, activation at a commanded time, then a second table aborted half-loaded.
+  seq = 0;
+  Bytes timed;
+  appendLoad(timed, image, 42, 50, true, seq);
+  appendTc(timed, next(TcCode::Validate, 42));
+  TableCommand at = next(TcCode::Activate, 42);
+  at.activation = ActivationMode::AtTime;
+  at.activate_at_gps_s = 1400000001.5;
+  appendTc(timed, at);
+  t.table_id = 43;
+  const Bytes second = encode(t);
+  TableCommand first = tcOf(TcCode::Load, 43, 1400000000.0 + 0.1 * seq, seq);  // 100 of 140 octets
+  first.image_length = static_cast<uint16_t>(second.size());
+  first.length = 100;
+  first.data = second.data();
+  appendTc(timed, first);
+  ++seq;
+  appendTc(timed, next(TcCode::Abort, 43));
+  TableCommand dump_inactive = next(TcCode::Dump, 0);
+  dump_inactive.dump_which = DumpWhich::Inactive;
+  appendTc(timed, dump_inactive);
+  write("telecommand", "timed_activation_abort", timed);
+  // Refusals: a conflicting segment, an incomplete validate, a corrupt image validated, bad arguments.
+  seq = 0;
+  Bytes bad;
+  Bytes corrupt = image;
+  corrupt[100] ^= 0x01u;  // a coefficient bit: the table CRC fails at VALIDATE
+  appendLoad(bad, corrupt, 42, 64, false, seq);
+  Bytes conflict = image;
+  conflict[10] ^= 0x80u;
+  TableCommand c = tcOf(TcCode::Load, 42, 1400000000.0 + 0.1 * seq, seq);
+  c.image_length = static_cast<uint16_t>(conflict.size());
+  c.length = 20;
+  c.data = conflict.data();
+  appendTc(bad, c);
+  ++seq;
+  appendTc(bad, next(TcCode::Validate, 42));
+  appendTc(bad, next(TcCode::Activate, 42));
+  TableCommand mode = next(TcCode::Activate, 42);
+  mode.activation = static_cast<ActivationMode>(2);
+  appendTc(bad, mode);
+  TableCommand small = next(TcCode::Dump, 0);
+  small.dump_segment_bytes = 8;
+  appendTc(bad, small);
+  write("telecommand", "refusals", bad);
+  // One STATUS alone: the shortest TC (17 octets).
+  seq = 0;
+  Bytes status;
+  appendTc(status, next(TcCode::Status, 0));
+  write("telecommand", "status", status);
+}
+
 // A few seconds of three heads at 10 Hz and GPS at 1 Hz, in arrival order.
 Bytes stream(double t0, int tenths) {
   Bytes s;
@@ -284,5 +386,6 @@ int main(int argc, char** argv) {
   cucSeeds();
   tableSeeds();
   streamSeeds();
+  telecommandSeeds();
   return 0;
 }
