@@ -86,35 +86,24 @@ void putU64(uint8_t* p, uint64_t v) {
   putU32(p + 4, static_cast<uint32_t>(v & 0xFFFFFFFFull));
 }
 
-uint64_t bitsOf(double d) {
-  uint64_t u = 0;
-  std::memcpy(&u, &d, sizeof u);
-  return u;
+// An IEEE-754 value as the unsigned integer of its width and back (memcpy: no type punning).
+template <typename To, typename From>
+To bitCast(From from) {
+  static_assert(sizeof(To) == sizeof(From), "bitCast between types of one width");
+  To to{};
+  std::memcpy(&to, &from, sizeof to);
+  return to;
 }
 
-double doubleOf(uint64_t u) {
-  double d = 0.0;
-  std::memcpy(&d, &u, sizeof d);
-  return d;
-}
+uint64_t bitsOf(double d) { return bitCast<uint64_t>(d); }
+
+double doubleOf(uint64_t u) { return bitCast<double>(u); }
 
 void putF64(uint8_t* p, double d) { putU64(p, bitsOf(d)); }
 
-uint32_t bitsOf(Coefficient f) {
-  uint32_t u = 0;
-  std::memcpy(&u, &f, sizeof u);
-  return u;
-}
+void putF32(uint8_t* p, Coefficient f) { putU32(p, bitCast<uint32_t>(f)); }
 
-Coefficient coefficientOf(uint32_t u) {
-  Coefficient f = 0.0f;
-  std::memcpy(&f, &u, sizeof f);
-  return f;
-}
-
-void putF32(uint8_t* p, Coefficient f) { putU32(p, bitsOf(f)); }
-
-Coefficient getF32(const uint8_t* p) { return coefficientOf(getU32(p)); }
+Coefficient getF32(const uint8_t* p) { return bitCast<Coefficient>(getU32(p)); }
 
 bool isFiniteBits(uint64_t u) { return (u & kExponentMask) != kExponentMask; }
 

@@ -250,18 +250,23 @@ void appendTc(Bytes& to, const TableCommand& c) {
   append(to, b);
 }
 
+// One LOAD of image octets [off, off + len), released at 0.1 s per sequence count.
+void appendLoadSegment(Bytes& to, const Bytes& image, uint16_t table_id, size_t off, size_t len, uint16_t& seq) {
+  TableCommand c = tcOf(TcCode::Load, table_id, 1400000000.0 + 0.1 * seq, seq);
+  c.image_length = static_cast<uint16_t>(image.size());
+  c.offset = static_cast<uint16_t>(off);
+  c.length = static_cast<uint16_t>(len);
+  c.data = image.data() + off;
+  appendTc(to, c);
+  ++seq;
+}
+
 // LOAD of image in segments of seg octets, from the last segment down when reversed.
 void appendLoad(Bytes& to, const Bytes& image, uint16_t table_id, size_t seg, bool reversed, uint16_t& seq) {
   const size_t count = (image.size() + seg - 1) / seg;
   for (size_t k = 0; k < count; ++k) {
     const size_t off = (reversed ? count - 1 - k : k) * seg;
-    TableCommand c = tcOf(TcCode::Load, table_id, 1400000000.0 + 0.1 * seq, seq);
-    c.image_length = static_cast<uint16_t>(image.size());
-    c.offset = static_cast<uint16_t>(off);
-    c.length = static_cast<uint16_t>(image.size() - off < seg ? image.size() - off : seg);
-    c.data = image.data() + off;
-    appendTc(to, c);
-    ++seq;
+    appendLoadSegment(to, image, table_id, off, image.size() - off < seg ? image.size() - off : seg, seq);
   }
 }
 
@@ -291,12 +296,7 @@ void telecommandSeeds() {
   appendTc(timed, at);
   t.table_id = 43;
   const Bytes second = encode(t);
-  TableCommand first = tcOf(TcCode::Load, 43, 1400000000.0 + 0.1 * seq, seq);  // 100 of 140 octets
-  first.image_length = static_cast<uint16_t>(second.size());
-  first.length = 100;
-  first.data = second.data();
-  appendTc(timed, first);
-  ++seq;
+  appendLoadSegment(timed, second, 43, 0, 100, seq);  // 100 of 140 octets
   appendTc(timed, next(TcCode::Abort, 43));
   TableCommand dump_inactive = next(TcCode::Dump, 0);
   dump_inactive.dump_which = DumpWhich::Inactive;
@@ -310,12 +310,7 @@ void telecommandSeeds() {
   appendLoad(bad, corrupt, 42, 64, false, seq);
   Bytes conflict = image;
   conflict[10] ^= 0x80u;
-  TableCommand c = tcOf(TcCode::Load, 42, 1400000000.0 + 0.1 * seq, seq);
-  c.image_length = static_cast<uint16_t>(conflict.size());
-  c.length = 20;
-  c.data = conflict.data();
-  appendTc(bad, c);
-  ++seq;
+  appendLoadSegment(bad, conflict, 42, 0, 20, seq);
   appendTc(bad, next(TcCode::Validate, 42));
   appendTc(bad, next(TcCode::Activate, 42));
   TableCommand mode = next(TcCode::Activate, 42);
