@@ -99,7 +99,8 @@ __attribute__((always_inline)) inline Lanes load2(const double* p) {
 }
 
 // Two table coefficients (binary32, format v2) widened to double: exact, so the sums below are
-// the double sums of the table's numbers, as before the format change.
+// the double sums of the table's numbers, as before the format change. (Measured with callgrind:
+// __builtin_convertvector of a two-float vector costs more here than the two conversions.)
 __attribute__((always_inline)) inline Lanes load2(const Coefficient* p) {
   const Lanes v = {static_cast<double>(p[0]), static_cast<double>(p[1])};
   return v;

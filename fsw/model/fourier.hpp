@@ -33,8 +33,8 @@ void computeHarmonicsFromPhasor(double c1, double s1, int m, Harmonics& h);
 // angles_rad[k][axis] = (a0 + sum_{n=1..h.m} a_n cos(n u) + b_n sin(n u)) * kRadPerArcsec for each
 // of the count (<= kMaxSetsPerCycle) sets, straight from the table's storage (arcsec binary32, the
 // wire unit and type, so that a table dump re-encodes bit for bit; each coefficient is widened to
-// double, exactly, and everything below is double arithmetic). One pass over the harmonics serves every set:
-// each cos(n u), sin(n u) is loaded once. Each axis is summed as a0 + (S_odd + S_even), the odd-
+// double, exactly, and everything below is double arithmetic). One pass over the harmonics serves
+// every set: each cos(n u), sin(n u) is loaded once. Each axis is summed as a0 + (S_odd + S_even), the odd-
 // and even-numbered harmonics in two running sums in increasing n, and converted by one
 // multiplication at the end (MDL-003, MDL-004).
 void evaluateSets(const DatumSet* const* sets, int count, const Harmonics& h,
