@@ -148,7 +148,7 @@ class TableService {
   AckReason abort(const TableCommand& cmd);
   AckReason dump(const TableCommand& cmd, const Compensator& comp);
   void clear();
-  bool loaded(size_t i) const { return (loaded_[i >> 3] >> (i & 7u)) & 1u; }
+  bool loaded(size_t i) const { return ((static_cast<unsigned>(loaded_[i >> 3]) >> (i & 7u)) & 1u) != 0u; }
 
   uint8_t buf_[kMaxTableImageSize];
   uint8_t loaded_[(kMaxTableImageSize + 7) / 8];  // bit i: octet i received
