@@ -1,10 +1,11 @@
-// Coefficient-table image v1: the one encoder and the one decoder/validator.
+// Coefficient-table image v2: the one encoder and the one decoder/validator.
 // Byte layout and validation order: docs/icd/coefficient-table.md. Requirements: docs/design/table.md.
 //
 // Endianness: every multi-byte field is assembled with shifts, so the code is independent of the
-// host byte order. A double is moved through its IEEE-754 bit pattern (memcpy into uint64_t),
-// which assumes only that double and uint64_t share one byte order (true on every target we fly
-// or test: x86-64, ARM, PowerPC, big- or little-endian).
+// host byte order. A double (header) or float (body coefficient) is moved through its IEEE-754 bit
+// pattern (memcpy into uint64_t / uint32_t), which assumes only that the floating type and the
+// integer of its width share one byte order (true on every target we fly or test: x86-64, ARM,
+// PowerPC, big- or little-endian).
 #include "table/table.hpp"
 
 #include <cstring>
@@ -17,9 +18,14 @@
 namespace lfe {
 
 static_assert(std::numeric_limits<double>::is_iec559, "IEEE-754 binary64 required");
+static_assert(std::numeric_limits<float>::is_iec559, "IEEE-754 binary32 required");
 static_assert(sizeof(double) == sizeof(uint64_t), "double must be 64 bits");
-static_assert(kMaxTableImageSize == kTableHeaderSize + 8u * 3u * (1u + 2u * 8u) * 8u + kTableCrcSize,
-              "kMaxTableImageSize must match the header size");
+static_assert(sizeof(Coefficient) == kCoefficientSize && sizeof(Coefficient) == sizeof(uint32_t),
+              "a coefficient is a 32-bit binary32");
+static_assert(kMaxTableImageSize == kTableHeaderSize + static_cast<size_t>(kSetCount) * kAxisCount *
+                                                           (1u + 2u * kMaxHarmonics) * kCoefficientSize +
+                                       kTableCrcSize,
+              "kMaxTableImageSize must match the layout (M = 8, 8 sets, f32 body)");
 
 namespace {
 
@@ -48,6 +54,7 @@ static_assert(kOffReserved + kReservedSize == kOffT0, "header layout");
 constexpr double kTwoPi = 6.283185307179586;
 
 constexpr uint64_t kExponentMask = 0x7FF0000000000000ull;
+constexpr uint32_t kExponentMask32 = 0x7F800000u;
 
 uint16_t getU16(const uint8_t* p) {
   return static_cast<uint16_t>((static_cast<unsigned>(p[0]) << 8) | static_cast<unsigned>(p[1]));
@@ -79,21 +86,28 @@ void putU64(uint8_t* p, uint64_t v) {
   putU32(p + 4, static_cast<uint32_t>(v & 0xFFFFFFFFull));
 }
 
-uint64_t bitsOf(double d) {
-  uint64_t u = 0;
-  std::memcpy(&u, &d, sizeof u);
-  return u;
+// An IEEE-754 value as the unsigned integer of its width and back (memcpy: no type punning).
+template <typename To, typename From>
+To bitCast(From from) {
+  static_assert(sizeof(To) == sizeof(From), "bitCast between types of one width");
+  To to{};
+  std::memcpy(&to, &from, sizeof to);
+  return to;
 }
 
-double doubleOf(uint64_t u) {
-  double d = 0.0;
-  std::memcpy(&d, &u, sizeof d);
-  return d;
-}
+uint64_t bitsOf(double d) { return bitCast<uint64_t>(d); }
+
+double doubleOf(uint64_t u) { return bitCast<double>(u); }
 
 void putF64(uint8_t* p, double d) { putU64(p, bitsOf(d)); }
 
+void putF32(uint8_t* p, Coefficient f) { putU32(p, bitCast<uint32_t>(f)); }
+
+Coefficient getF32(const uint8_t* p) { return bitCast<Coefficient>(getU32(p)); }
+
 bool isFiniteBits(uint64_t u) { return (u & kExponentMask) != kExponentMask; }
+
+bool isFiniteBits32(uint32_t u) { return (u & kExponentMask32) != kExponentMask32; }
 
 double absOf(double x) { return x < 0.0 ? -x : x; }
 
@@ -118,10 +132,10 @@ size_t tableImageSize(int harmonics, int n_sets) {
   }
   const size_t values_per_set =
       static_cast<size_t>(kAxisCount) * (1u + 2u * static_cast<size_t>(harmonics));
-  return kTableHeaderSize + static_cast<size_t>(n_sets) * values_per_set * 8u + kTableCrcSize;
+  return kTableHeaderSize + static_cast<size_t>(n_sets) * values_per_set * kCoefficientSize + kTableCrcSize;
 }
 
-TableStatus decodeTable(const uint8_t* image, size_t length, CoefficientTable& out) {
+TableStatus validateTable(const uint8_t* image, size_t length, uint16_t* table_id) {
   // 1. TooShort: not even a header and a CRC.
   if (image == nullptr || length < kTableHeaderSize + kTableCrcSize) {
     return TableStatus::TooShort;
@@ -180,21 +194,76 @@ TableStatus decodeTable(const uint8_t* image, size_t length, CoefficientTable& o
     return TableStatus::BadWindow;
   }
 
+  // 13. NotFinite: any f64 of the header or f32 of the body (the body is f32 only).
+  bool finite = true;
+  const double t0 = readF64(image + kOffT0, finite);
+  const double omega0 = readF64(image + kOffOmega0, finite);
+  const double cover_start = readF64(image + kOffCoverStart, finite);
+  const double cover_length = readF64(image + kOffCoverLength, finite);
+  for (size_t off = kTableHeaderSize; off < crc_offset; off += kCoefficientSize) {
+    if (!isFiniteBits32(getU32(image + off))) {
+      finite = false;
+    }
+  }
+  if (!finite) {
+    return TableStatus::NotFinite;
+  }
+  // 14. BadPhaseParameters.
+  if (static_cast<PhaseSource>(phase_source) == PhaseSource::Time) {
+    if (!(t0 >= 0.0) || !(omega0 > 0.0) || !(omega0 <= kMaxOmega0RadS)) {
+      return TableStatus::BadPhaseParameters;
+    }
+  } else {
+    // Argument of latitude: both fields are +0.0 exactly (all eight bytes 00).
+    if (bitsOf(t0) != 0u || bitsOf(omega0) != 0u) {
+      return TableStatus::BadPhaseParameters;
+    }
+  }
+  // 15. BadCoverage: start in [0, 2 pi), length in (0, 2 pi].
+  if (!(cover_start >= 0.0) || !(cover_start < kTwoPi) || !(cover_length > 0.0) ||
+      !(cover_length <= kTwoPi)) {
+    return TableStatus::BadCoverage;
+  }
+  // 16. CoefficientRange: per present set and axis, |a0| + sum_n (|a_n| + |b_n|), each f32
+  // widened to double (exact) and summed in double in wire order (the body holds the present
+  // sets' axes one after the other, 1 + 2M f32 each), must not exceed kMaxAxisSumArcsec.
+  const size_t axis_values = 1u + 2u * static_cast<size_t>(harmonics);
+  for (size_t off = kTableHeaderSize; off < crc_offset; off += kCoefficientSize * axis_values) {
+    double sum = 0.0;
+    for (size_t k = 0; k < axis_values; ++k) {
+      sum += absOf(static_cast<double>(getF32(image + off + kCoefficientSize * k)));
+    }
+    if (sum > kMaxAxisSumArcsec) {
+      return TableStatus::CoefficientRange;
+    }
+  }
+  if (table_id != nullptr) {
+    *table_id = getU16(image + kOffTableId);
+  }
+  return TableStatus::Ok;
+}
+
+TableStatus decodeTable(const uint8_t* image, size_t length, CoefficientTable& out) {
+  const TableStatus status = validateTable(image, length, nullptr);
+  if (status != TableStatus::Ok) {
+    return status;
+  }
   // Fill the decoded form (absent sets and harmonics beyond M stay +0.0).
+  const uint8_t harmonics = image[kOffHarmonics];
+  const uint8_t set_mask = image[kOffSetMask];
   std::memset(&out, 0, sizeof out);
   out.table_id = getU16(image + kOffTableId);
   out.created_gps_s = getU32(image + kOffCreated);
-  out.valid_from_gps_s = valid_from;
-  out.valid_until_gps_s = valid_until;
-  out.reference = ref;
-  out.phase_source = static_cast<PhaseSource>(phase_source);
+  out.valid_from_gps_s = getU32(image + kOffValidFrom);
+  out.valid_until_gps_s = getU32(image + kOffValidUntil);
+  out.reference = static_cast<Pair>(image[kOffReference]);
+  out.phase_source = static_cast<PhaseSource>(image[kOffPhaseSource]);
   out.harmonics = harmonics;
   out.set_mask = set_mask;
-  bool finite = true;
-  out.t0_gps_s = readF64(image + kOffT0, finite);
-  out.omega0_rad_s = readF64(image + kOffOmega0, finite);
-  out.ext_cover_start_rad = readF64(image + kOffCoverStart, finite);
-  out.ext_cover_length_rad = readF64(image + kOffCoverLength, finite);
+  out.t0_gps_s = doubleOf(getU64(image + kOffT0));
+  out.omega0_rad_s = doubleOf(getU64(image + kOffOmega0));
+  out.ext_cover_start_rad = doubleOf(getU64(image + kOffCoverStart));
+  out.ext_cover_length_rad = doubleOf(getU64(image + kOffCoverLength));
   size_t off = kTableHeaderSize;
   for (int s = 0; s < kSetCount; ++s) {
     if (!present(set_mask, s)) {
@@ -202,52 +271,13 @@ TableStatus decodeTable(const uint8_t* image, size_t length, CoefficientTable& o
     }
     for (int ax = 0; ax < kAxisCount; ++ax) {
       AxisCoefficients& c = out.sets[s].axis[ax];
-      c.a0_arcsec = readF64(image + off, finite);
-      off += 8u;
+      c.a0_arcsec = getF32(image + off);
+      off += kCoefficientSize;
       for (int n = 0; n < static_cast<int>(harmonics); ++n) {
-        c.a_arcsec[n] = readF64(image + off, finite);
-        off += 8u;
-        c.b_arcsec[n] = readF64(image + off, finite);
-        off += 8u;
-      }
-    }
-  }
-  // 13. NotFinite: any f64 of header or body.
-  if (!finite) {
-    return TableStatus::NotFinite;
-  }
-  // 14. BadPhaseParameters.
-  if (out.phase_source == PhaseSource::Time) {
-    if (!(out.t0_gps_s >= 0.0) || !(out.omega0_rad_s > 0.0) ||
-        !(out.omega0_rad_s <= kMaxOmega0RadS)) {
-      return TableStatus::BadPhaseParameters;
-    }
-  } else {
-    // Argument of latitude: both fields are +0.0 exactly (all eight bytes 00).
-    if (bitsOf(out.t0_gps_s) != 0u || bitsOf(out.omega0_rad_s) != 0u) {
-      return TableStatus::BadPhaseParameters;
-    }
-  }
-  // 15. BadCoverage: start in [0, 2 pi), length in (0, 2 pi].
-  if (!(out.ext_cover_start_rad >= 0.0) || !(out.ext_cover_start_rad < kTwoPi) ||
-      !(out.ext_cover_length_rad > 0.0) || !(out.ext_cover_length_rad <= kTwoPi)) {
-    return TableStatus::BadCoverage;
-  }
-  // 16. CoefficientRange: per present set and axis, |a0| + sum_n (|a_n| + |b_n|), summed in
-  // wire order, must not exceed kMaxAxisSumArcsec.
-  for (int s = 0; s < kSetCount; ++s) {
-    if (!present(set_mask, s)) {
-      continue;
-    }
-    for (int ax = 0; ax < kAxisCount; ++ax) {
-      const AxisCoefficients& c = out.sets[s].axis[ax];
-      double sum = absOf(c.a0_arcsec);
-      for (int n = 0; n < static_cast<int>(harmonics); ++n) {
-        sum += absOf(c.a_arcsec[n]);
-        sum += absOf(c.b_arcsec[n]);
-      }
-      if (sum > kMaxAxisSumArcsec) {
-        return TableStatus::CoefficientRange;
+        c.a_arcsec[n] = getF32(image + off);
+        off += kCoefficientSize;
+        c.b_arcsec[n] = getF32(image + off);
+        off += kCoefficientSize;
       }
     }
   }
@@ -291,13 +321,13 @@ size_t encodeTable(const CoefficientTable& table, uint8_t* buf, size_t cap) {
     }
     for (int ax = 0; ax < kAxisCount; ++ax) {
       const AxisCoefficients& c = table.sets[s].axis[ax];
-      putF64(buf + off, c.a0_arcsec);
-      off += 8u;
+      putF32(buf + off, c.a0_arcsec);
+      off += kCoefficientSize;
       for (int n = 0; n < harmonics; ++n) {
-        putF64(buf + off, c.a_arcsec[n]);
-        off += 8u;
-        putF64(buf + off, c.b_arcsec[n]);
-        off += 8u;
+        putF32(buf + off, c.a_arcsec[n]);
+        off += kCoefficientSize;
+        putF32(buf + off, c.b_arcsec[n]);
+        off += kCoefficientSize;
       }
     }
   }
