@@ -12,6 +12,15 @@ namespace lfe::sim {
 
 FourierFitResult fitFourier(const double* u_rad, const std::array<const double*, 3>& y, size_t n,
                             int harmonics, bool residual_pass) {
+  FourierFitOptions o;
+  o.residual_pass = residual_pass;
+  return fitFourier(u_rad, y, n, harmonics, o);
+}
+
+FourierFitResult fitFourier(const double* u_rad, const std::array<const double*, 3>& y, size_t n,
+                            int harmonics, const FourierFitOptions& options) {
+  const bool residual_pass = options.residual_pass;
+  const double* wt = options.weights;
   FourierFitResult r;
   r.harmonics = harmonics;
   r.samples = n;
@@ -49,7 +58,7 @@ FourierFitResult fitFourier(const double* u_rad, const std::array<const double*,
     double s0 = 0.0, c0 = 1.0, s1 = 0.0, c1 = 1.0;
     math::sinCos(u_rad[i0], s0, c0);
     if (two) math::sinCos(u_rad[i1], s1, c1);
-    const V2 w = {1.0, two ? 1.0 : 0.0};
+    const V2 w = {wt ? wt[i0] : 1.0, two ? (wt ? wt[i1] : 1.0) : 0.0};
     const V2 cu = {c0, c1}, su = {s0, s1};
     c[0] = w;
     sn[0] = V2{0.0, 0.0};
@@ -59,13 +68,13 @@ FourierFitResult fitFourier(const double* u_rad, const std::array<const double*,
       c[k] = c[k - 1] * cu - sn[k - 1] * su;
       sn[k] = sn[k - 1] * cu + c[k - 1] * su;
     }
-    for (int k = 1; k <= k_max; ++k) {
+    for (int k = 0; k <= k_max; ++k) {
       sc[k] += c[k];
       ss[k] += sn[k];
     }
     for (int a = 0; a < 3; ++a) {
       const V2 v = {yp[a][i0], two ? yp[a][i1] : 0.0};
-      y2[a] += v * v;
+      y2[a] += v * v * w;
       for (int k = 0; k <= m; ++k) {
         rc[a][k] += v * c[k];
         rs[a][k] += v * sn[k];
@@ -84,7 +93,7 @@ FourierFitResult fitFourier(const double* u_rad, const std::array<const double*,
       RS[a][static_cast<size_t>(k)] = lanes(rs[a][k]);
     }
   }
-  C[0] = static_cast<double>(n);
+  C[0] = lanes(sc[0]);  // sum of the weights (n when unweighted)
   auto Cs = [&](int k) { return C[static_cast<size_t>(k < 0 ? -k : k)]; };
   auto Ss = [&](int k) { return k < 0 ? -S[static_cast<size_t>(-k)] : S[static_cast<size_t>(k)]; };
 
@@ -108,14 +117,30 @@ FourierFitResult fitFourier(const double* u_rad, const std::array<const double*,
       N(i, j) = v;
     }
   }
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(N, Eigen::EigenvaluesOnly);
+  const bool truncated = options.rank > 0 && options.rank < p;
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(N, truncated ? Eigen::ComputeEigenvectors
+                                                                        : Eigen::EigenvaluesOnly);
   const double lmin = eig.eigenvalues().minCoeff(), lmax = eig.eigenvalues().maxCoeff();
   r.condition = lmin > 0.0 ? lmax / lmin : INFINITY;
-  const Eigen::LLT<Eigen::MatrixXd> llt(N);
-  if (llt.info() != Eigen::Success || !(lmin > 0.0)) {
-    return r;  // solved = false: the phase coverage cannot separate the harmonics
+  r.rank = truncated ? options.rank : p;
+  Eigen::MatrixXd Ninv;
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  if (truncated) {
+    // Eigenvalues ascending: keep the last `rank` (the best-determined combinations).
+    const double lkeep = eig.eigenvalues()(p - r.rank);
+    if (!(lkeep > 0.0)) return r;
+    r.condition_used = lmax / lkeep;
+    const Eigen::MatrixXd V = eig.eigenvectors().rightCols(r.rank);
+    const Eigen::VectorXd inv = eig.eigenvalues().tail(r.rank).cwiseInverse();
+    Ninv = V * inv.asDiagonal() * V.transpose();
+  } else {
+    llt.compute(N);
+    if (llt.info() != Eigen::Success || !(lmin > 0.0)) {
+      return r;  // solved = false: the phase coverage cannot separate the harmonics
+    }
+    r.condition_used = r.condition;
+    Ninv = llt.solve(Eigen::MatrixXd::Identity(p, p));
   }
-  const Eigen::MatrixXd Ninv = llt.solve(Eigen::MatrixXd::Identity(p, p));
   for (int a = 0; a < 3; ++a) {
     Eigen::VectorXd b(p);
     b(0) = RC[a][0];
@@ -123,10 +148,12 @@ FourierFitResult fitFourier(const double* u_rad, const std::array<const double*,
       b(2 * k - 1) = RC[a][static_cast<size_t>(k)];
       b(2 * k) = RS[a][static_cast<size_t>(k)];
     }
-    const Eigen::VectorXd x = llt.solve(b);
-    double rss = std::fmax(0.0, yy[static_cast<size_t>(a)] - x.dot(b));  // y'y - x'N x
+    const Eigen::VectorXd x = truncated ? Eigen::VectorXd(Ninv * b) : Eigen::VectorXd(llt.solve(b));
+    double rss = std::fmax(0.0, yy[static_cast<size_t>(a)] - x.dot(b));  // y'Wy - x'N x
+    double rss_plain = rss;
     if (residual_pass) {
       rss = 0.0;
+      rss_plain = 0.0;
       for (size_t i = 0; i < n; ++i) {
         double s1 = 0.0, c1 = 1.0;
         math::sinCos(u_rad[i], s1, c1);
@@ -138,14 +165,21 @@ FourierFitResult fitFourier(const double* u_rad, const std::array<const double*,
           v += x(2 * k - 1) * ck + x(2 * k) * sk;
         }
         const double e = y[static_cast<size_t>(a)][i] - v;
-        rss += e * e;
+        rss += (wt ? wt[i] : 1.0) * e * e;
+        rss_plain += e * e;
       }
     }
-    r.residual_rms[static_cast<size_t>(a)] = n > 0 ? std::sqrt(rss / static_cast<double>(n)) : 0.0;
-    const double s2 = n > static_cast<size_t>(p) ? rss / static_cast<double>(n - static_cast<size_t>(p)) : 0.0;
+    r.residual_rms[static_cast<size_t>(a)] = n > 0 ? std::sqrt(rss_plain / static_cast<double>(n)) : 0.0;
+    const size_t dof = static_cast<size_t>(r.rank);
+    const double s2 = n > dof ? rss / static_cast<double>(n - dof) : 0.0;
+    r.variance_factor[static_cast<size_t>(a)] = s2;
     r.coefficients[static_cast<size_t>(a)].assign(x.data(), x.data() + p);
     r.sigma[static_cast<size_t>(a)].resize(static_cast<size_t>(p));
     for (int j = 0; j < p; ++j) r.sigma[static_cast<size_t>(a)][static_cast<size_t>(j)] = std::sqrt(s2 * Ninv(j, j));
+    r.covariance[static_cast<size_t>(a)].resize(static_cast<size_t>(p * p));
+    for (int i = 0; i < p; ++i) {
+      for (int j = 0; j < p; ++j) r.covariance[static_cast<size_t>(a)][static_cast<size_t>(i * p + j)] = s2 * Ninv(i, j);
+    }
   }
   r.solved = true;
   return r;

@@ -23,18 +23,6 @@ namespace {
 const char* const kAxisNames[3] = {"yaw", "roll", "pitch"};
 constexpr double kMadToSigma = 1.4826;  // Gaussian: sigma = 1.4826 median(|r|)
 
-// The fit of the samples idx of s at M (fourier_fit, the one fitter).
-FourierFitResult fitSubset(const SetSeries& s, const std::vector<uint32_t>& idx, int m) {
-  std::vector<double> u(idx.size()), y0(idx.size()), y1(idx.size()), y2(idx.size());
-  for (size_t j = 0; j < idx.size(); ++j) {
-    u[j] = s.u_rad[idx[j]];
-    y0[j] = s.y_arcsec[0][idx[j]];
-    y1[j] = s.y_arcsec[1][idx[j]];
-    y2[j] = s.y_arcsec[2][idx[j]];
-  }
-  return fitFourier(u.data(), {y0.data(), y1.data(), y2.data()}, idx.size(), m);
-}
-
 // A fit's three axes as the board evaluates them (fsw/model): one set, one harmonics per sample.
 class BoardModel {
  public:
@@ -62,19 +50,6 @@ class BoardModel {
   int m_;
 };
 
-// Residuals [axis][i] of every sample of s against a fit (board evaluation).
-std::array<std::vector<double>, 3> residuals(const SetSeries& s, const FourierFitResult& f) {
-  std::array<std::vector<double>, 3> r;
-  for (auto& v : r) v.resize(s.u_rad.size());
-  const BoardModel model(f.coefficients, f.harmonics);
-  for (size_t i = 0; i < s.u_rad.size(); ++i) {
-    double y[3];
-    model(s.u_rad[i], y);
-    for (int a = 0; a < 3; ++a) r[a][i] = s.y_arcsec[a][i] - y[a];
-  }
-  return r;
-}
-
 double medianAbs(const std::vector<double>& r, const std::vector<uint8_t>& keep) {
   std::vector<double> v;
   v.reserve(r.size());
@@ -86,49 +61,8 @@ double medianAbs(const std::vector<double>& r, const std::vector<uint8_t>& keep)
   return v[v.size() / 2];
 }
 
-std::vector<uint32_t> indices(const std::vector<uint8_t>& keep) {
-  std::vector<uint32_t> idx;
-  for (size_t i = 0; i < keep.size(); ++i) {
-    if (keep[i]) idx.push_back(static_cast<uint32_t>(i));
-  }
-  return idx;
-}
-
-// Iterative outlier rejection at M: fit the inliers, residuals of all samples, robust sigma per
-// axis from the inliers' residuals, a sample is an inlier when every axis is within k sigma;
-// until the set of inliers stops changing. Returns the final fit (of the inliers).
-struct Rejection {
-  std::vector<uint8_t> keep;
-  FourierFitResult fit;
-  int iterations = 0;
-  std::array<double, 3> sigma{};
-  std::array<uint64_t, 3> flagged{};
-};
-
-Rejection rejectOutliers(const SetSeries& s, int m, const InternalFitOptions& o) {
-  Rejection r;
-  r.keep.assign(s.u_rad.size(), 1);
-  for (r.iterations = 1; r.iterations <= o.reject_max_iterations; ++r.iterations) {
-    r.fit = fitSubset(s, indices(r.keep), m);
-    if (!r.fit.solved) return r;
-    const auto res = residuals(s, r.fit);
-    std::vector<uint8_t> next(s.u_rad.size(), 1);
-    for (int a = 0; a < 3; ++a) {
-      r.sigma[a] = std::max(kMadToSigma * medianAbs(res[a], r.keep), o.reject_floor_arcsec);
-      r.flagged[a] = 0;
-      for (size_t i = 0; i < next.size(); ++i) {
-        if (std::fabs(res[a][i]) > o.reject_sigma * r.sigma[a]) {
-          next[i] = 0;
-          ++r.flagged[a];
-        }
-      }
-    }
-    if (next == r.keep) return r;
-    r.keep.swap(next);
-  }
-  r.iterations = o.reject_max_iterations;
-  r.fit = fitSubset(s, indices(r.keep), m);  // the fit of the last inlier set
-  return r;
+SeriesRejection rejectOutliers(const SetSeries& s, int m, const InternalFitOptions& o) {
+  return rejectSeriesOutliers(s, m, o.reject_sigma, o.reject_floor_arcsec, o.reject_max_iterations);
 }
 
 // Held-out RMS per M and axis; train on the inliers of the other orbits. Returns false, with the
@@ -153,7 +87,7 @@ bool selectHarmonics(const SetSeries& s, const std::vector<uint8_t>& keep, const
   for (int a = 0; a < 3; ++a) out.axis[a].holdout_rms_arcsec.assign(static_cast<size_t>(o.max_harmonics) + 1, NAN);
   for (int m = 0; m <= o.max_harmonics; ++m) {
     if (train.size() <= static_cast<size_t>(2 * m + 1) || test.empty()) continue;
-    const FourierFitResult f = fitSubset(s, train, m);
+    const FourierFitResult f = fitSeriesSubset(s, train, m);
     if (!f.solved) continue;
     const BoardModel model(f.coefficients, m);
     double ss[3] = {0.0, 0.0, 0.0};
@@ -186,6 +120,94 @@ bool selectHarmonics(const SetSeries& s, const std::vector<uint8_t>& keep, const
 
 }  // namespace
 
+FourierFitResult fitSeriesSubset(const SetSeries& s, const std::vector<uint32_t>& idx, int m, int rank) {
+  std::vector<double> u(idx.size()), y0(idx.size()), y1(idx.size()), y2(idx.size());
+  for (size_t j = 0; j < idx.size(); ++j) {
+    u[j] = s.u_rad[idx[j]];
+    y0[j] = s.y_arcsec[0][idx[j]];
+    y1[j] = s.y_arcsec[1][idx[j]];
+    y2[j] = s.y_arcsec[2][idx[j]];
+  }
+  FourierFitOptions fo;
+  fo.rank = rank;
+  if (s.sigma_arcsec[0].empty()) {
+    return fitFourier(u.data(), {y0.data(), y1.data(), y2.data()}, idx.size(), m, fo);
+  }
+  // Weighted: one fit per axis with that axis's weights; the results' axis a taken from fit a.
+  FourierFitResult out;
+  const std::array<const double*, 3> ys = {y0.data(), y1.data(), y2.data()};
+  std::vector<double> w(idx.size());
+  for (int a = 0; a < 3; ++a) {
+    for (size_t j = 0; j < idx.size(); ++j) {
+      const double sg = s.sigma_arcsec[a][idx[j]];
+      w[j] = 1.0 / (sg * sg);
+    }
+    fo.weights = w.data();
+    const FourierFitResult f = fitFourier(u.data(), {ys[a], ys[a], ys[a]}, idx.size(), m, fo);
+    if (a == 0) {
+      out = f;
+    } else {
+      out.coefficients[a] = f.coefficients[a];
+      out.sigma[a] = f.sigma[a];
+      out.covariance[a] = f.covariance[a];
+      out.residual_rms[a] = f.residual_rms[a];
+      out.variance_factor[a] = f.variance_factor[a];
+      out.condition = std::max(out.condition, f.condition);
+      out.condition_used = std::max(out.condition_used, f.condition_used);
+      out.solved = out.solved && f.solved;
+    }
+  }
+  return out;
+}
+
+std::array<std::vector<double>, 3> seriesResiduals(const SetSeries& s, const FourierFitResult& f) {
+  std::array<std::vector<double>, 3> r;
+  for (auto& v : r) v.resize(s.u_rad.size());
+  const BoardModel model(f.coefficients, f.harmonics);
+  const bool scaled = !s.sigma_arcsec[0].empty();
+  for (size_t i = 0; i < s.u_rad.size(); ++i) {
+    double y[3];
+    model(s.u_rad[i], y);
+    for (int a = 0; a < 3; ++a) r[a][i] = (s.y_arcsec[a][i] - y[a]) / (scaled ? s.sigma_arcsec[a][i] : 1.0);
+  }
+  return r;
+}
+
+std::vector<uint32_t> keptIndices(const std::vector<uint8_t>& keep) {
+  std::vector<uint32_t> idx;
+  for (size_t i = 0; i < keep.size(); ++i) {
+    if (keep[i]) idx.push_back(static_cast<uint32_t>(i));
+  }
+  return idx;
+}
+
+SeriesRejection rejectSeriesOutliers(const SetSeries& s, int m, double k_sigma, double floor, int max_iterations,
+                                     int rank) {
+  SeriesRejection r;
+  r.keep.assign(s.u_rad.size(), 1);
+  for (r.iterations = 1; r.iterations <= max_iterations; ++r.iterations) {
+    r.fit = fitSeriesSubset(s, keptIndices(r.keep), m, rank);
+    if (!r.fit.solved) return r;
+    const auto res = seriesResiduals(s, r.fit);
+    std::vector<uint8_t> next(s.u_rad.size(), 1);
+    for (int a = 0; a < 3; ++a) {
+      r.sigma[a] = std::max(kMadToSigma * medianAbs(res[a], r.keep), floor);
+      r.flagged[a] = 0;
+      for (size_t i = 0; i < next.size(); ++i) {
+        if (std::fabs(res[a][i]) > k_sigma * r.sigma[a]) {
+          next[i] = 0;
+          ++r.flagged[a];
+        }
+      }
+    }
+    if (next == r.keep) return r;
+    r.keep.swap(next);
+  }
+  r.iterations = max_iterations;
+  r.fit = fitSeriesSubset(s, keptIndices(r.keep), m, rank);  // the fit of the last inlier set
+  return r;
+}
+
 double evaluateAxis(const std::vector<double>& c, int harmonics, double u_rad) {
   double y[3];
   BoardModel({c, {}, {}}, harmonics)(u_rad, y);
@@ -216,7 +238,7 @@ InternalFitResult fitInternal(const InternalSeries& series, const InternalFitOpt
   const bool forced = o.forced_harmonics >= 0;
   const int m_try = forced ? o.forced_harmonics : o.max_harmonics;
   // 1. Outliers at the largest M tried, then (unless forced) M per set and axis on held-out orbits.
-  std::vector<Rejection> first(kModeSetCount);
+  std::vector<SeriesRejection> first(kModeSetCount);
   for (int s = 0; s < kModeSetCount; ++s) {
     if (s == static_cast<int>(o.reference)) continue;
     SetFit f;
@@ -265,7 +287,7 @@ InternalFitResult fitInternal(const InternalSeries& series, const InternalFitOpt
   for (SetFit& f : res.sets) {
     if (!f.fitted) continue;
     const SetSeries& ss = series[static_cast<size_t>(f.id)];
-    const Rejection r = m == m_try ? first[static_cast<size_t>(f.id)] : rejectOutliers(ss, m, o);
+    const SeriesRejection r = m == m_try ? first[static_cast<size_t>(f.id)] : rejectOutliers(ss, m, o);
     if (!r.fit.solved) {
       f.fitted = false;
       f.note = "final fit not solvable at M = " + std::to_string(m);

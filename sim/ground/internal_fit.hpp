@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/fourier_fit.hpp"
 #include "ground/ground_series.hpp"
 #include "table/table.hpp"
 
@@ -22,7 +23,10 @@ struct SetSeries {
   std::vector<double> t_s;
   std::vector<double> u_rad;
   std::array<std::vector<double>, 3> y_arcsec;
-  std::vector<int32_t> orbit;  // whole revolutions since the first phased epoch
+  std::vector<int32_t> orbit;  // whole revolutions since the first phased epoch (external: pass index)
+  // Optional 1-sigma per axis and sample [arcsec]: empty = unweighted (the internal series);
+  // present: weights 1 / sigma^2 and residuals standardised by sigma (the external series).
+  std::array<std::vector<double>, 3> sigma_arcsec;
 };
 
 using InternalSeries = std::array<SetSeries, kModeSetCount>;  // index = SetId (AB .. C)
@@ -73,6 +77,28 @@ struct InternalFitResult {
   std::vector<SetFit> sets;        // every mode set but the reference pair
   CoefficientTable model{};        // the model file's content (table id and window 0)
 };
+
+// The steps shared by the internal and the external fit (one implementation of each).
+// The fit of the samples idx of s at M (fourier_fit); rank > 0 limits the solution to that many
+// best-determined combinations (FourierFitOptions::rank). With sigmas, each axis is fitted with
+// its own weights; the condition is the largest of the three.
+FourierFitResult fitSeriesSubset(const SetSeries& s, const std::vector<uint32_t>& idx, int m, int rank = 0);
+// Residuals [axis][i] of every sample against a fit (board evaluation), divided by the sample's
+// sigma when the series has sigmas.
+std::array<std::vector<double>, 3> seriesResiduals(const SetSeries& s, const FourierFitResult& f);
+// Iterative outlier rejection at M: fit the inliers, residuals of all samples, robust sigma per
+// axis (1.4826 MAD of the inliers, at least the floor), a sample is an inlier when every axis is
+// within k sigma; until the inliers stop changing (at most max iterations).
+struct SeriesRejection {
+  std::vector<uint8_t> keep;
+  FourierFitResult fit;
+  int iterations = 0;
+  std::array<double, 3> sigma{};
+  std::array<uint64_t, 3> flagged{};
+};
+SeriesRejection rejectSeriesOutliers(const SetSeries& s, int m, double k_sigma, double floor, int max_iterations,
+                                     int rank = 0);
+std::vector<uint32_t> keptIndices(const std::vector<uint8_t>& keep);
 
 // Throws std::runtime_error when no set can be fitted or M cannot be selected (under two orbits:
 // give forced_harmonics).

@@ -4,6 +4,7 @@
 //   lfe-ground table build --internal MODEL.json [--external MODEL.json] --table-id N
 //                          --valid-from GPS_S --valid-until GPS_S [--created GPS_S] --out TABLE.bin
 //   lfe-ground table show TABLE.bin
+//   lfe-ground fit-external --series SERIES.csv [...] --out MODEL.json [--report R.json] [--plots DIR]
 //   lfe-ground invert-attitude --scenario S.json [--days N] --gcp FILE [--gcp FILE ...]
 //                              (--replay R.csv ... | --truth day-NN.csv ...) --out SERIES.csv [--window S]
 // Tables are encoded and validated by fsw's own codec (fsw/table): what build writes is exactly
@@ -34,6 +35,7 @@
 #include "ground/attitude_inversion.hpp"
 #include "ground/board_pose.hpp"
 #include "ground/evaluate.hpp"
+#include "ground/external_fit.hpp"
 #include "ground/scenario.hpp"
 #include "core/geometry.hpp"
 #include "table/table.hpp"
@@ -58,10 +60,13 @@ int build(const std::string& internal, const std::string& external, unsigned tab
       t = e;
       t.set_mask = static_cast<uint8_t>(ext);
     } else {
-      if (e.harmonics != t.harmonics || e.phase_source != t.phase_source || e.reference != t.reference ||
-          e.t0_gps_s != t.t0_gps_s || e.omega0_rad_s != t.omega0_rad_s) {
-        throw std::runtime_error("internal and external models differ in M, phase or reference: one table has one of each");
+      if (e.phase_source != t.phase_source || e.reference != t.reference || e.t0_gps_s != t.t0_gps_s ||
+          e.omega0_rad_s != t.omega0_rad_s) {
+        throw std::runtime_error("internal and external models differ in phase or reference: one table has one of each");
       }
+      // One M per table: the smaller model's harmonics above its own M are zero (exactly the same
+      // model; loadModelFile leaves them 0).
+      t.harmonics = std::max(t.harmonics, e.harmonics);
       t.sets[static_cast<int>(lfe::SetId::Ext)] = e.sets[static_cast<int>(lfe::SetId::Ext)];
       t.set_mask = static_cast<uint8_t>(t.set_mask | ext);
       t.ext_cover_start_rad = e.ext_cover_start_rad;
@@ -356,6 +361,24 @@ int main(int argc, char** argv) {
   inv->add_option("--window", io.window_s, "[s] sub-window length; 0: the whole pass")->check(CLI::NonNegativeNumber)->capture_default_str();
   inv->add_option("--reject-k", io.reject_k, "reject |residual| > k robust sigma")->check(CLI::Range(2.0, 100.0))->capture_default_str();
 
+  auto* fx = app.add_subcommand("fit-external", "external datum model (reference -> camera) from invert-attitude "
+                                                "series over the imaged part of the orbit (seed 2.3; docs/design/external-fit.md)");
+  std::vector<std::string> x_series;
+  std::string x_out, x_ref = "BC", x_report, x_plots;
+  lfe::sim::ExternalFitOptions xo;
+  fx->add_option("--series", x_series, "series CSV of lfe-ground invert-attitude; repeatable")->required()->check(CLI::ExistingFile);
+  fx->add_option("--out", x_out, "model file to write (lfe-model-1 with the Ext set and its coverage)")->required();
+  fx->add_option("--reference", x_ref, "reference datum the series was formed against (the internal model's)")
+      ->check(CLI::IsMember({"AB", "AC", "BC"}))->capture_default_str();
+  fx->add_option("--max-harmonics", xo.max_harmonics, "largest M of any candidate")->check(CLI::Range(0, lfe::kMaxHarmonics))->capture_default_str();
+  fx->add_option("--rank", xo.forced_rank, "use this many parameters per axis (no selection)")->check(CLI::Range(1, 2 * lfe::kMaxHarmonics + 1));
+  fx->add_option("--max-condition", xo.max_condition, "kept combinations within this eigenvalue ratio of the best")
+      ->check(CLI::Range(1.0, 1e15))->capture_default_str();
+  fx->add_option("--reject-sigma", xo.reject_sigma, "outlier rule: |residual / sigma| > k robust sigma")->check(CLI::Range(2.0, 100.0))->capture_default_str();
+  fx->add_option("--min-windows", xo.min_windows, "fewer usable windows: error")->check(CLI::Range(2, 1000000))->capture_default_str();
+  fx->add_option("--report", x_report, "JSON report (docs/icd/ground-products.md)");
+  fx->add_option("--plots", x_plots, "directory for the series-and-fit figure fit-Ext.png");
+
   auto* pe = app.add_subcommand("evaluate", "positioning without control points per calibration pass, before/after "
                                             "(seed Tables 1-2; docs/design/positioning.md)");
   std::string pe_scenario, pe_out;
@@ -398,6 +421,17 @@ int main(int argc, char** argv) {
       std::fputs(lfe::sim::formatFitSummary(r).c_str(), stdout);
       std::printf("model: %s%s%s\n", f_out.c_str(), f_report.empty() ? "" : ", report: ", f_report.c_str());
       if (!f_plots.empty()) std::printf("plots: %s\n", plots.c_str());
+      return 0;
+    }
+    if (fx->parsed()) {
+      xo.reference = static_cast<lfe::Pair>(x_ref == "AB" ? 0 : (x_ref == "AC" ? 1 : 2));
+      const lfe::sim::SetSeries series = lfe::sim::readExternalSeries(x_series);
+      const lfe::sim::ExternalFitResult r = lfe::sim::fitExternal(series, xo);
+      lfe::sim::saveModelFile(x_out, r.model);
+      if (!x_report.empty()) lfe::sim::writeExternalFitReport(x_report, r, x_series);
+      std::fputs(lfe::sim::formatExternalFitSummary(r).c_str(), stdout);
+      std::printf("model: %s%s%s\n", x_out.c_str(), x_report.empty() ? "" : ", report: ", x_report.c_str());
+      if (!x_plots.empty()) std::printf("plots: %s\n", lfe::sim::plotExternalFit(x_plots, series, r).c_str());
       return 0;
     }
     if (up->parsed()) {
