@@ -136,13 +136,17 @@ EvaluateResult evaluatePositioning(const ScenarioModel& model, const std::vector
     // The same ground the control points were generated on (ground/gcp.hpp siteTerrain).
     const HeightFunction terrain =
         siteTerrain(*passes[k].site_def, model.scenario().seed, model.scenario().gcp.terrain_amplitude_m);
+    // The ground's attitude model of the scene (smoothing over the window), before and after alike.
+    auto scenePose = [&](const PoseFunction& board) {
+      return opt.smoothing.window_s > 0.0 ? smoothedPose(board, truth, sc.t_centre_gps_s, opt.smoothing) : board;
+    };
     try {
       sc.before = scenePositioning(model.scenario().camera_model, model.frames(), truth,
-                                   withPositionOffset(board_without, gps), terrain, grid);
+                                   withPositionOffset(scenePose(board_without), gps), terrain, grid);
       sc.has_before = true;
       if (board_with) {
         sc.after = scenePositioning(model.scenario().camera_model, model.frames(), truth,
-                                    withPositionOffset(board_with, gps), terrain, grid);
+                                    withPositionOffset(scenePose(board_with), gps), terrain, grid);
         sc.has_after = true;
       }
     } catch (const BoardAttitudeUnavailable& e) {
@@ -194,6 +198,8 @@ std::string positioningJson(const EvaluateResult& r, const EvaluateOptions& opt)
   j["format"] = "lfe-positioning-1";
   j["grid"] = {{"lines", opt.grid.lines}, {"grid_lines", opt.grid.grid_lines}, {"grid_samples", opt.grid.grid_samples}};
   j["gps_sigma_m"] = opt.gps_sigma_m;
+  j["smoothing"] = {{"window_s", opt.smoothing.window_s}, {"degree", opt.smoothing.degree},
+                    {"step_s", opt.smoothing.step_s}};
   j["scenes"] = nlohmann::ordered_json::array();
   for (const SceneResult& s : r.scenes) {
     nlohmann::ordered_json e;

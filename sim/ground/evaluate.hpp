@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/eigen.hpp"
+#include "ground/attitude_smoothing.hpp"
 #include "ground/camera.hpp"
 #include "ground/scenario.hpp"
 
@@ -65,6 +66,9 @@ struct EvaluateOptions {
   SceneGrid grid;           // t_centre set per scene
   double gps_sigma_m = 0.0; // > 0: a constant GPS position error per scene, N(0, sigma) per axis (GCRS)
   uint64_t seed = 1;        // with the scene's centre time (ms) seeds that error
+  // Ground attitude smoothing over a window centred on the scene (window 0: the board's attitude
+  // line by line, unsmoothed); the same for before and after.
+  SmoothingOptions smoothing;
 };
 
 struct EvaluateResult {

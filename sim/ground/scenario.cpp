@@ -210,6 +210,16 @@ Scenario loadScenario(const std::string& path) {
       st.lat_deg = num(c, site, "lat_deg", "side_swing.sites[" + st.name + "].", 0.0, -90.0, 90.0);
       st.lon_deg = num(c, site, "lon_deg", "side_swing.sites[" + st.name + "].", 0.0, -180.0, 360.0);
       st.height_m = num(c, site, "height_m", "side_swing.sites[" + st.name + "].", 0.0, -500.0, 9000.0);
+      if (site.contains("days")) {
+        const std::string field = "side_swing.sites[" + st.name + "].days";
+        if (!site["days"].is_array()) c.fail(field, "must be an array of day numbers (1 = the first day)");
+        for (const auto& d : site["days"]) {
+          if (!d.is_number_integer() || d.get<int>() < 1 || d.get<int>() > 366) {
+            c.fail(field, "day numbers must be integers 1 .. 366");
+          }
+          st.days.push_back(d.get<int>());
+        }
+      }
       s.sites.push_back(st);
     }
 
@@ -467,7 +477,10 @@ void ScenarioModel::planManoeuvres() {
         const Quat q_nadir = nadirAttitude(st.r_gcrs_m, st.v_gcrs_m_s);
         const Vec3 los = q_nadir.conjugate() * (site_gcrs - st.r_gcrs_m);
         const double off_nadir = std::atan2(std::hypot(los.x(), los.y()), los.z()) / kDegHost;
-        if (sun_elev >= s_.swing_min_sun_elevation_deg && off_nadir <= s_.swing_max_deg) {
+        const std::vector<int>& plan = s_.sites[k].days;
+        const int day = static_cast<int>(std::floor((tc - t0) / 86400.0)) + 1;
+        const bool tasked = plan.empty() || std::find(plan.begin(), plan.end(), day) != plan.end();
+        if (tasked && sun_elev >= s_.swing_min_sun_elevation_deg && off_nadir <= s_.swing_max_deg) {
           cand.push_back({tc, k, std::atan2(-los.y(), los.z())});
         }
       }

@@ -31,6 +31,10 @@ struct AxisSeries {
 struct Site {
   std::string name;
   double lat_deg, lon_deg, height_m;
+  // The tasking plan: scenario days (1 = the first) on which the site may be imaged; empty: every
+  // day. Sites that share an orbit pass compete (one manoeuvre at a time, first come first
+  // served), so a plan decides which of them a day's pass images.
+  std::vector<int> days;
 };
 
 struct Scenario {

@@ -393,6 +393,13 @@ int main(int argc, char** argv) {
   pe->add_option("--out", pe_out, "output directory: evaluate.json")->required();
   pe->add_option("--lines", po.grid.lines, "scene length in lines")->check(CLI::Range(2, 10000000))->capture_default_str();
   pe->add_option("--grid", po.grid.grid_lines, "grid points per side (lines and samples)")->check(CLI::Range(2, 101))->capture_default_str();
+  double pe_window = -1.0;
+  bool pe_no_smooth = false;
+  pe->add_option("--smooth-window", pe_window, "[s] ground attitude smoothing window centred on each scene "
+                 "(default: the scenario's side-swing hold minus 2 s; 0: none)")->check(CLI::NonNegativeNumber);
+  pe->add_option("--smooth-degree", po.smoothing.degree, "polynomial degree per axis of the smoothing")
+      ->check(CLI::Range(0, 5))->capture_default_str();
+  pe->add_flag("--no-smooth", pe_no_smooth, "project with the board's attitude line by line (window 0)");
   pe->add_flag("--gps-noise", pe_gps, "add a GPS position error per scene, N(0, the scenario's gps sigma) per axis");
 
   CLI11_PARSE(app, argc, argv);
@@ -458,6 +465,17 @@ int main(int argc, char** argv) {
 
     if (pe->parsed()) {
       po.grid.grid_samples = po.grid.grid_lines;
+      {
+        const lfe::sim::Scenario sc = lfe::sim::loadScenario(pe_scenario);
+        // Default window: the hold less 1 s at each end (the star trackers' 4 Hz samples and the
+        // board's interpolation must not reach into the slew).
+        const double hold = sc.swing_hold_s;
+        po.smoothing.window_s = pe_no_smooth ? 0.0 : (pe_window >= 0.0 ? pe_window : std::max(hold - 2.0, 0.0));
+        if (po.smoothing.window_s > hold) {
+          throw std::runtime_error("--smooth-window " + std::to_string(pe_window) + " s is longer than the side-swing hold (" +
+                                   std::to_string(hold) + " s): the attitude is not smooth across the slew");
+        }
+      }
       if (pe_gps) {
         const lfe::sim::Scenario sc = lfe::sim::loadScenario(pe_scenario);
         po.gps_sigma_m = sc.gps_sigma_position_m;
