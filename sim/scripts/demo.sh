@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# make demo: the internal-datum calibration chain end to end on the bundled paper-like scenario.
-#   generate (4 days) -> detect (days 1-3) -> fit-internal (days 1-3) -> table build
-#   -> replay of the held-out day 4 through the on-board code without and with the table
-#   -> report: every mode's datum against the reference datum (truth), mode-switch jumps, the
-#      board's reference-datum attitude against truth.
-#   -> external datum (docs/design/external-fit.md): the held-out day's calibration-field passes
-#      inverted to camera attitudes, the series reference -> camera against the board's
-#      reference-datum attitude (replay with the internal table) and against the truth.
+# make demo: the calibration chain end to end on the bundled paper-like scenario (10 days).
+#   generate -> detect and fit-internal (fit days 1-4, 7) -> internal table -> replay of the fit
+#   days with it -> invert-attitude of the fit days' calibration-field passes against the board's
+#   reference datum -> fit-external -> table build with both models -> replay of the held-out days
+#   (5, 6, 8, 9, 10: every one of the nine sites) without and with the full table -> report: every
+#   mode's datum against the reference datum (truth), mode-switch jumps, the board's
+#   reference-datum attitude against truth, positioning of the held-out scenes before/after
+#   (lfe-ground evaluate) -> the full table uplinked mid-pass.
 # Writes build/demo/report.json and the plots into build/demo/.
 set -euo pipefail
 build=${1:-build/host}
@@ -16,69 +16,113 @@ bin="$build/bin"
 rm -rf "$out"  # only this run's products in the demo directory
 mkdir -p "$out"
 gen="$out/scenario"
-fit_days=(1 2 3)
-held_out=4
+fit_days=(1 2 3 4 7)
+held_days=(5 6 8 9 10)
+held_out=${held_days[0]}  # the day of the uplink (section 8)
+days=10
 tel() { for d in "$@"; do printf -- '--telemetry\n%s/telemetry/day-%02d.bin\n' "$gen" "$d"; done; }
 mapfile -t fit_tel < <(tel "${fit_days[@]}")
 day_tel=$(printf '%s/telemetry/day-%02d.bin' "$gen" "$held_out")
 day_truth=$(printf '%s/truth/day-%02d.csv' "$gen" "$held_out")
+SECONDS=0
+stamp() { echo "   ($SECONDS s)"; }
 t0=$(python3 -c "import json; print(int(json.load(open('$scenario')).get('start_gps_s', 1400000000)))")
 
-echo "== 1. lfe-sim generate: $scenario (4 days, 3 heads at 4 Hz + GPS at 1 Hz, ERFA frames, blinding, side swing)"
-"$bin/lfe-sim" generate --scenario "$scenario" --out "$gen" --quiet | sed 's/^/   /'
+echo "== 1. lfe-sim generate: $scenario ($days days, 3 heads at 4 Hz + GPS at 1 Hz, ERFA frames, blinding, side swing; ~3 s a day)"
+"$bin/lfe-sim" generate --scenario "$scenario" --days "$days" --out "$gen" --quiet | sed 's/^/   /'
+stamp
 
 echo "== 2. lfe-ground detect: inter-boresight angle change of each pair, days ${fit_days[*]}"
 "$bin/lfe-ground" detect "${fit_tel[@]}" --mission "$gen/mission.json" --out "$out/detect" | sed 's/^/   /'
 
 echo "== 3. lfe-ground fit-internal: datum conversion series of every mode, days ${fit_days[*]}"
 "$bin/lfe-ground" fit-internal "${fit_tel[@]}" --mission "$gen/mission.json" --out "$out/model-internal.json" \
-  --plots "$out/fit" --report "$out/fit-report.json" | sed 's/^/   /'
+  --plots "$out/fit" --report "$out/fit-report.json" --quiet | sed 's/^/   /'
+stamp
 
 echo "== 4. lfe-ground table build: the internal model into a coefficient table image"
 "$bin/lfe-ground" table build --internal "$out/model-internal.json" --table-id 1 --valid-from "$t0" \
   --valid-until $((t0 + 40 * 86400)) --created "$t0" --out "$out/table-internal.bin" | sed 's/^/   /'
 
-echo "== 5. lfe-sim replay of held-out day $held_out through the on-board code, without and with the table"
-for name in without with; do
-  args=(replay --quiet --telemetry "$day_tel" --mission "$gen/mission.json" --out "$out/replay-$name.csv")
-  [ "$name" = with ] && args+=(--table "$out/table-internal.bin")
-  "$bin/lfe-sim" "${args[@]}" 2>"$out/replay-$name.summary.txt"
-  "$bin/lfe-sim" compare --reference --truth "$day_truth" --replay "$out/replay-$name.csv" --json >"$out/replay-$name.error.json"
+echo "== 5. lfe-sim replay of the fit days ${fit_days[*]} with the internal table (the board's reference datum)"
+for d in "${fit_days[@]}"; do
+  dd=$(printf %02d "$d")
+  "$bin/lfe-sim" replay --quiet --telemetry "$gen/telemetry/day-$dd.bin" --mission "$gen/mission.json" \
+    --table "$out/table-internal.bin" --out "$out/replay-internal-$dd.csv" 2>/dev/null
 done
-sed 's/^/   /' "$out/replay-with.summary.txt"
+stamp
 
-echo "== 6. Held-out day $held_out against truth: every mode's datum vs the reference datum, mode-switch jumps"
-"$bin/lfe-ground" evaluate-internal --truth "$day_truth" --model "$out/model-internal.json" \
+echo "== 6. lfe-ground invert-attitude: the fit days' calibration-field passes -> camera attitude -> series ref -> camera"
+in_days() {  # the gcp files whose pass lies on one of the given days
+  for f in "$gen"/gcp/*.csv; do
+    awk -F, -v t0="$t0" -v days=" $* " -v f="$f" \
+      'NR == 4 { d = int(($2 - t0) / 86400) + 1; if (index(days, " " d " ")) print "--gcp\n" f; exit }' "$f"; done
+}
+mapfile -t fit_gcp < <(in_days "${fit_days[@]}")
+mapfile -t fit_replays < <(for d in "${fit_days[@]}"; do printf -- '--replay\n%s/replay-internal-%02d.csv\n' "$out" "$d"; done)
+mapfile -t fit_truths < <(for d in "${fit_days[@]}"; do printf -- '--truth\n%s/truth/day-%02d.csv\n' "$gen" "$d"; done)
+"$bin/lfe-ground" invert-attitude --scenario "$scenario" --days "$days" "${fit_gcp[@]}" "${fit_replays[@]}" \
+  --out "$out/series-external-replay.csv" >"$out/invert-replay.txt"
+"$bin/lfe-ground" invert-attitude --scenario "$scenario" --days "$days" "${fit_gcp[@]}" "${fit_truths[@]}" \
+  --out "$out/series-external-truth.csv" >"$out/invert-truth.txt"
+grep -c ' used, ' "$out/invert-replay.txt" | sed 's/^/   windows inverted: /'
+stamp
+
+echo "== 7. lfe-ground fit-external: the series over the imaged phase -> Ext model; table build with both models"
+"$bin/lfe-ground" fit-external --series "$out/series-external-replay.csv" --out "$out/model-external.json" \
+  --report "$out/fit-external-report.json" --plots "$out/fit" | sed 's/^/   /'
+"$bin/lfe-ground" table build --internal "$out/model-internal.json" --external "$out/model-external.json" --table-id 2 \
+  --valid-from "$t0" --valid-until $((t0 + 40 * 86400)) --created "$t0" --out "$out/table-full.bin" | sed 's/^/   /'
+stamp
+
+echo "== 8. Held-out days ${held_days[*]}: replay without and with the full table, every mode's datum, positioning"
+ev_without=(); ev_with=(); truths=()
+for d in "${held_days[@]}"; do
+  dd=$(printf %02d "$d")
+  for name in without with; do
+    args=(replay --quiet --telemetry "$gen/telemetry/day-$dd.bin" --mission "$gen/mission.json" --out "$out/replay-$name-$dd.csv")
+    [ "$name" = with ] && args+=(--table "$out/table-full.bin")
+    "$bin/lfe-sim" "${args[@]}" 2>"$out/replay-$name-$dd.summary.txt"
+  done
+  ev_without+=(--replay "$out/replay-without-$dd.csv"); ev_with+=(--replay-with "$out/replay-with-$dd.csv")
+  truths+=(--truth "$gen/truth/day-$dd.csv")
+done
+# the board's reference datum on the first held-out day: the internal table alone
+hd=$(printf %02d "$held_out")
+"$bin/lfe-sim" replay --quiet --telemetry "$day_tel" --mission "$gen/mission.json" --table "$out/table-internal.bin" \
+  --out "$out/replay-internal-$hd.csv" 2>/dev/null
+for name in without internal; do
+  "$bin/lfe-sim" compare --reference --truth "$day_truth" --replay "$out/replay-$name-$hd.csv" --json >"$out/replay-$name.error.json"
+done
+cp "$out/replay-internal.error.json" "$out/replay-with.error.json"
+"$bin/lfe-ground" evaluate-internal "${truths[@]}" --model "$out/model-internal.json" \
   >"$out/internal-eval.json" 2> >(sed 's/^/   /' >&2)
 wait
+stamp
+echo "   lfe-ground evaluate: positioning of the held-out scenes (ground attitude smoothing, default window)"
+"$bin/lfe-ground" evaluate --scenario "$scenario" "${ev_without[@]}" "${ev_with[@]}" --days "${held_days[@]}" \
+  --out "$out/evaluate" | sed 's/^/   /'
+"$bin/lfe-ground" evaluate --scenario "$scenario" "${ev_without[@]}" "${ev_with[@]}" --days "${held_days[@]}" \
+  --no-smooth --out "$out/evaluate-unsmoothed" >"$out/evaluate-unsmoothed.txt"
+tail -1 "$out/evaluate-unsmoothed.txt" | sed 's/^/   unsmoothed (--no-smooth): /'
+rm -f "$out"/replay-*-[01][0-9].csv  # large (165-250 MB a day); the evaluation is written
+stamp
 
-echo "== 7. lfe-ground invert-attitude: control points of day $held_out's passes -> camera attitude -> series ref -> camera"
-mapfile -t day_gcp < <(for f in "$gen"/gcp/*.csv; do
-  awk -F, -v lo=$((t0 + (held_out - 1) * 86400)) -v hi=$((t0 + held_out * 86400)) -v f="$f" \
-    'NR == 4 { if ($2 >= lo && $2 < hi) print "--gcp\n" f; exit }' "$f"; done)
-if [ ${#day_gcp[@]} -gt 0 ]; then
-  for src in replay truth; do
-    ref=(--replay "$out/replay-with.csv"); [ "$src" = truth ] && ref=(--truth "$day_truth")
-    "$bin/lfe-ground" invert-attitude --scenario "$scenario" "${day_gcp[@]}" "${ref[@]}" \
-      --out "$out/series-external-$src.csv" >"$out/invert-$src.txt"
-  done
-  grep -v '^  ' "$out/invert-truth.txt" | sed 's/^/   /'
-fi
-
-python3 - "$out" "$gen" "$held_out" "${fit_days[@]}" <<'PY'
+python3 - "$out" "$gen" "${held_days[*]}" "${fit_days[@]}" <<'PY'
 import json, sys
-out, gen, held = sys.argv[1], sys.argv[2], int(sys.argv[3])
+out, gen, held = sys.argv[1], sys.argv[2], [int(x) for x in sys.argv[3].split()]
 fit_days = [int(x) for x in sys.argv[4:]]
 ev = json.load(open(f"{out}/internal-eval.json"))
 internal = {
     "fit_days": fit_days,
-    "held_out_days": [held],
+    "held_out_days": held,
     "harmonics": ev["harmonics"],
     "pairs": ev["pairs"],
     "mode_switches": ev["mode_switches"],
     "mode_switch_jump_max_arcsec": ev["mode_switch_jump_max_arcsec"],
     "mode_switch_jump_rms_arcsec": ev["mode_switch_jump_rms_arcsec"],
     "board_reference_error": {n: json.load(open(f"{out}/replay-{n}.error.json")) for n in ("without", "with")},
+    "board_reference_error_day": held[0],
 }
 try:
     internal["fit"] = json.load(open(f"{out}/fit-report.json"))
@@ -86,16 +130,31 @@ except (OSError, ValueError):
     pass
 report = {"scenario": json.load(open(f"{gen}/summary.json")), "internal": internal}
 import csv, os
-if os.path.exists(f"{out}/series-external-truth.csv"):
-    rows = {k: list(csv.DictReader(open(f"{out}/series-external-{k}.csv"))) for k in ("replay", "truth")}
-    axes = ("yaw", "roll", "pitch")
-    by_t = {r["t_gps_s"]: r for r in rows["replay"]}  # the same windows, paired by their time
-    pairs = [(by_t[t["t_gps_s"]], t) for t in rows["truth"] if t["t_gps_s"] in by_t]
-    diff = {a: max((abs(float(r[a + "_as"]) - float(t[a + "_as"])) for r, t in pairs), default=0.0) for a in axes}
-    report["external"] = {"windows": len(rows["truth"]), "series_truth": rows["truth"], "series_replay": rows["replay"],
-                          "replay_minus_truth_max_arcsec": diff}
-    print(f"   external series: {len(rows['truth'])} windows; board reference vs truth reference, max |diff| "
-          + ", ".join(f"{a} {diff[a]:.2f}\"" for a in axes))
+rows = {k: list(csv.DictReader(open(f"{out}/series-external-{k}.csv"))) for k in ("replay", "truth")}
+axes = ("yaw", "roll", "pitch")
+by_t = {r["t_gps_s"]: r for r in rows["replay"]}  # the same windows, paired by their time
+pairs = [(by_t[t["t_gps_s"]], t) for t in rows["truth"] if t["t_gps_s"] in by_t]
+diff = {a: max((abs(float(r[a + "_as"]) - float(t[a + "_as"])) for r, t in pairs), default=0.0) for a in axes}
+ev = json.load(open(f"{out}/evaluate/evaluate.json"))
+ev0 = json.load(open(f"{out}/evaluate-unsmoothed/evaluate.json"))
+keys = ("site", "time", "before_m", "after_m", "mdx_before_m", "mdy_before_m", "mdx_after_m", "mdy_after_m")
+scenes = [{k: s.get(k) for k in keys} for s in ev["scenes"]]
+report["external"] = {"fit_days": fit_days, "held_out_days": held, "windows": len(rows["replay"]),
+                      "series_truth": rows["truth"], "series_replay": rows["replay"],
+                      "replay_minus_truth_max_arcsec": diff,
+                      "fit": json.load(open(f"{out}/fit-external-report.json")),
+                      "smoothing": ev.get("smoothing"),
+                      "scenes": scenes, "mean_before_m": ev["mean_before_m"], "mean_after_m": ev["mean_after_m"],
+                      "unsmoothed": {"scenes": [{k: s.get(k) for k in keys} for s in ev0["scenes"]],
+                                     "mean_before_m": ev0["mean_before_m"], "mean_after_m": ev0["mean_after_m"]}}
+ev_ie = ev
+ev = json.load(open(f"{out}/internal-eval.json"))
+sites = sorted({s["site"] for s in scenes})
+worst_after = max(s["after_m"] for s in scenes if s["after_m"] is not None)
+print(f"   external: {len(rows['replay'])} windows on the fit days; board reference vs truth reference, max |diff| "
+      + ", ".join(f"{a} {diff[a]:.2f}\"" for a in axes))
+print(f"   held-out scenes: {len(scenes)} at {len(sites)} sites; positioning mean {ev_ie['mean_before_m']:.2f} m before, "
+      f"{ev_ie['mean_after_m']:.2f} m after (worst {worst_after:.2f} m); unsmoothed {ev0['mean_before_m']:.2f} / {ev0['mean_after_m']:.2f} m")
 json.dump(report, open(f"{out}/report.json", "w"), indent=2)
 worst = max(m["after_rms_arcsec"] for m in ev["pairs"].values())
 b = internal["board_reference_error"]
@@ -103,10 +162,11 @@ print(f"   harmonics M = {ev['harmonics']}; worst mode after RMS {worst:.3f}\"; 
       f"mode-switch jump max {ev['mode_switch_jump_max_arcsec']['before']:.2f}\" -> {ev['mode_switch_jump_max_arcsec']['after']:.2f}\"")
 print(f"   board reference-datum attitude RMS (noise included): {b['without']['rms_arcsec']:.2f}\" without, "
       f"{b['with']['rms_arcsec']:.2f}\" with the table")
-print(f"   written: {out}/report.json, detect/, fit/ (plots), model-internal.json, table-internal.bin, replay CSVs, series-external-*.csv")
+print(f"   written: {out}/report.json, detect/, fit/ (plots), model-internal.json, model-external.json, table-internal.bin, "
+      "table-full.bin, replay CSVs, series-external-*.csv, evaluate/")
 PY
 
-echo "== 8. Table uplink mid-pass: first hour of day $held_out, TCs from +1200 s, ACTIVATE at +1800 s (docs/design/uplink.md)"
+echo "== 9. Table uplink mid-pass: the internal table, first hour of day $held_out, TCs from +1200 s, ACTIVATE at +1800 s (docs/design/uplink.md)"
 python3 - "$day_tel" "$out/uplink-hour.bin" 3600 <<'PY'
 import struct, sys
 src, dst, span = sys.argv[1], sys.argv[2], float(sys.argv[3])
@@ -162,3 +222,4 @@ print(f"   table_id {u['table_id_before']} -> {u['table_id_after']} at cycle {sw
       f"reference-datum attitude RMS {err['before']['rms_arcsec']:.2f}\" before, {err['after']['rms_arcsec']:.2f}\" after")
 print(f"   written: {out}/report.json (uplink), uplink-tc.bin, uplink-tm.bin, uplink-store.bin, uplink-replay.csv")
 PY
+echo "   demo done in $SECONDS s"
