@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CLI-002: lfe-ground detect and fit-internal at tool level: --help, clear errors naming the file,
+# CLI-002: lfe-ground detect and fit-internal (and XFT-008: fit-external) at tool level: --help, clear errors naming the file,
 # exit codes (0 ok, 1 bad input, CLI11's own code for a bad command line), the products written,
 # and the plots' fallback when matplotlib or python3 is missing (CSV still written, reason said).
 set -uo pipefail
@@ -72,6 +72,63 @@ check 1 "invert-attitude of a truncated control-point file" "$g" invert-attitude
 expect "$out/stderr" "short-gcp.csv' line 3" "truncated control points: the error does not name the file and line"
 check 1 "invert-attitude without a reference source" "$g" invert-attitude --scenario "$scen" --gcp "$out/short-gcp.csv" --out "$out/s.csv"
 expect "$out/stderr" "give --replay or --truth" "no reference source: unclear error"
+
+# fit-external (docs/design/external-fit.md XFT-008): help, errors naming the file, a fit over a
+# partial coverage that table build combines with the internal model of M = 2 and table show accepts.
+check 0 "fit-external --help" "$g" fit-external --help
+expect "$out/stdout" "--series" "fit-external --help does not list --series"
+check 2 "fit-external of a missing file" "$g" fit-external --series /nonexistent.csv --out "$out/x.json"
+: >"$out/empty-series.csv"
+check 1 "fit-external of an empty file" "$g" fit-external --series "$out/empty-series.csv" --out "$out/x.json"
+expect "$out/stderr" "empty-series.csv': empty file" "empty series: the error does not name the file"
+hdr=t_gps_s,u_rad,yaw_as,roll_as,pitch_as,sigma_yaw_as,sigma_roll_as,sigma_pitch_as,points,rms_px,rms_as
+/usr/bin/python3 - "$out" "$hdr" <<'PY'
+import math, random, sys
+out, hdr = sys.argv[1], sys.argv[2]
+random.seed(3)
+def row(t, u, noise=True):
+    n = (lambda s: random.gauss(0, s)) if noise else (lambda s: 0.0)
+    y = (7.5 + 7.5 * math.sin(u) + n(1), -5 + 15 * math.cos(u) + n(0.3), 25 + 9 * math.cos(u) + 10 * math.sin(u) + n(0.3))
+    return f"{t:.6f},{u:.12f},{y[0]:.6f},{y[1]:.6f},{y[2]:.6f},1,0.3,0.3,60,0.3,0.06"
+with open(f"{out}/series-a.csv", "w") as f:
+    print(hdr, file=f)
+    for p in range(8):
+        print(row(1.4e9 + 86400 * p, math.radians(135 + 27 * p / 7)), file=f)
+with open(f"{out}/series-b.csv", "w") as f:
+    print(hdr, file=f)
+    for p in range(4):
+        print(row(1.4e9 + 86400 * p + 3000, math.radians(140 + 5 * p)), file=f)
+with open(f"{out}/series-few.csv", "w") as f:
+    print(hdr, file=f)
+    for p in range(3):
+        print(row(1.4e9 + 86400 * p, math.radians(140 + 5 * p)), file=f)
+with open(f"{out}/series-same.csv", "w") as f:
+    print(hdr, file=f)
+    for p in range(6):
+        print(row(1.4e9 + 86400 * p, 2.5), file=f)
+PY
+check 1 "fit-external with too few windows" "$g" fit-external --series "$out/series-few.csv" --out "$out/x.json"
+expect "$out/stderr" "too few windows" "too few windows: unclear error"
+check 1 "fit-external on a degenerate coverage" "$g" fit-external --series "$out/series-same.csv" --out "$out/x.json"
+expect "$out/stderr" "degenerate phase coverage" "degenerate coverage: unclear error"
+check 0 "fit-external over 135..162 deg (two files)" "$g" fit-external --series "$out/series-a.csv" --series "$out/series-b.csv" \
+  --out "$out/ext.json" --report "$out/ext-report.json"
+expect "$out/stdout" "12 windows in 12 passes" "fit-external does not count both files' windows"
+expect "$out/stdout" "phase coverage: u 135.000 .. 162.000 deg" "fit-external does not report the coverage"
+expect "$out/stdout" "rank 3  M 1  condition" "fit-external does not report the conditioning"
+n=$((n + 1))
+/usr/bin/python3 -c "
+import json, math, sys
+m = json.load(open(sys.argv[1])); r = json.load(open(sys.argv[2]))
+assert m['format'] == 'lfe-model-1' and list(m['sets']) == ['Ext'], m
+assert abs(m['external_coverage']['start_rad'] - math.radians(135)) < 1e-9 and abs(m['external_coverage']['length_rad'] - math.radians(27)) < 1e-9
+assert r['kind'] == 'external' and r['rank'] <= 2 and m['harmonics'] <= 1, (r['rank'], m['harmonics'])
+" "$out/ext.json" "$out/ext-report.json" || say "fit-external model / report content"
+check 0 "table build with the internal (M = 2) and the external model" "$g" table build --internal "$out/model.json" \
+  --external "$out/ext.json" --table-id 4 --valid-from 1399900000 --valid-until 1400900000 --out "$out/table-full.bin"
+check 0 "table show of the full table" "$g" table show "$out/table-full.bin"
+expect "$out/stdout" "set Ext" "the full table has no Ext set"
+expect "$out/stdout" "phase \[start 2.356194 rad, length 0.471239 rad)" "the full table lacks the external coverage"
 
 echo "ground CLI checks: $((n - fail)) passed, $fail failed"
 [ $fail -eq 0 ]
