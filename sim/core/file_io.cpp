@@ -22,4 +22,10 @@ void ensureDirectory(const std::string& dir) {
   if (mkdir(dir.c_str(), 0755) != 0) throw std::runtime_error("cannot create directory '" + dir + "'");
 }
 
+void writeTextFile(const std::string& path, const std::string& text) {
+  std::ofstream f(path, std::ios::trunc);
+  f << text;
+  if (!f) throw std::runtime_error("cannot write '" + path + "'");
+}
+
 }  // namespace lfe::sim

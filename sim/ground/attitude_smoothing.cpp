@@ -47,7 +47,7 @@ SmoothedAttitude::SmoothedAttitude(const PoseFunction& board, double t_c, const 
   }
   const int terms = o.degree + 1;
   if (!centre || static_cast<int>(x.size()) < 5 * terms) {
-    throw BoardAttitudeUnavailable("attitude smoothing: " + std::to_string(x.size()) + " samples with an attitude in the " +
+    throw BoardAttitudeUnavailable("board attitude: smoothing: " + std::to_string(x.size()) + " samples with an attitude in the " +
                                    std::to_string(o.window_s) + " s window around t = " + std::to_string(t_c) +
                                    (centre ? "" : " (none at the centre)"));
   }

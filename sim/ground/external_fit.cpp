@@ -383,9 +383,7 @@ void writeExternalFitReport(const std::string& path, const ExternalFitResult& r,
                                                    modelSigma(r, a, r.coverage.start_rad + r.coverage.length_rad)}}};
   }
   j["axes"] = axes;
-  std::ofstream f(path, std::ios::trunc);
-  f << j.dump(2) << "\n";
-  if (!f) throw std::runtime_error("cannot write '" + path + "'");
+  writeTextFile(path, j.dump(2) + "\n");
 }
 
 std::string plotExternalFit(const std::string& dir, const SetSeries& s, const ExternalFitResult& r) {

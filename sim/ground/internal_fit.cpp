@@ -447,9 +447,7 @@ void writeFitReport(const std::string& path, const InternalFitResult& r, const G
     sets[setName(f.id)] = s;
   }
   j["sets"] = sets;
-  std::ofstream f(path, std::ios::trunc);
-  f << j.dump(2) << "\n";
-  if (!f) throw std::runtime_error("cannot write '" + path + "'");
+  writeTextFile(path, j.dump(2) + "\n");
 }
 
 std::string plotInternalFit(const std::string& dir, const InternalSeries& series, const InternalFitResult& r) {

@@ -62,9 +62,10 @@ mapfile -t fit_gcp < <(in_days "${fit_days[@]}")
 mapfile -t fit_replays < <(for d in "${fit_days[@]}"; do printf -- '--replay\n%s/replay-internal-%02d.csv\n' "$out" "$d"; done)
 mapfile -t fit_truths < <(for d in "${fit_days[@]}"; do printf -- '--truth\n%s/truth/day-%02d.csv\n' "$gen" "$d"; done)
 "$bin/lfe-ground" invert-attitude --scenario "$scenario" --days "$days" "${fit_gcp[@]}" "${fit_replays[@]}" \
-  --out "$out/series-external-replay.csv" >"$out/invert-replay.txt"
+  --out "$out/series-external-replay.csv" >"$out/invert-replay.txt" &
 "$bin/lfe-ground" invert-attitude --scenario "$scenario" --days "$days" "${fit_gcp[@]}" "${fit_truths[@]}" \
-  --out "$out/series-external-truth.csv" >"$out/invert-truth.txt"
+  --out "$out/series-external-truth.csv" >"$out/invert-truth.txt" &
+wait  # the two cores: the board's reference and the truth's (for the report's comparison) together
 grep -c ' used, ' "$out/invert-replay.txt" | sed 's/^/   windows inverted: /'
 stamp
 
@@ -82,8 +83,9 @@ for d in "${held_days[@]}"; do
   for name in without with; do
     args=(replay --quiet --telemetry "$gen/telemetry/day-$dd.bin" --mission "$gen/mission.json" --out "$out/replay-$name-$dd.csv")
     [ "$name" = with ] && args+=(--table "$out/table-full.bin")
-    "$bin/lfe-sim" "${args[@]}" 2>"$out/replay-$name-$dd.summary.txt"
+    "$bin/lfe-sim" "${args[@]}" 2>"$out/replay-$name-$dd.summary.txt" &
   done
+  wait
   ev_without+=(--replay "$out/replay-without-$dd.csv"); ev_with+=(--replay-with "$out/replay-with-$dd.csv")
   truths+=(--truth "$gen/truth/day-$dd.csv")
 done
@@ -101,9 +103,10 @@ wait
 stamp
 echo "   lfe-ground evaluate: positioning of the held-out scenes (ground attitude smoothing, default window)"
 "$bin/lfe-ground" evaluate --scenario "$scenario" "${ev_without[@]}" "${ev_with[@]}" --days "${held_days[@]}" \
-  --out "$out/evaluate" | sed 's/^/   /'
+  --no-smooth --out "$out/evaluate-unsmoothed" >"$out/evaluate-unsmoothed.txt" &
 "$bin/lfe-ground" evaluate --scenario "$scenario" "${ev_without[@]}" "${ev_with[@]}" --days "${held_days[@]}" \
-  --no-smooth --out "$out/evaluate-unsmoothed" >"$out/evaluate-unsmoothed.txt"
+  --out "$out/evaluate" | sed 's/^/   /'
+wait
 tail -1 "$out/evaluate-unsmoothed.txt" | sed 's/^/   unsmoothed (--no-smooth): /'
 rm -f "$out"/replay-*-[01][0-9].csv  # large (165-250 MB a day); the evaluation is written
 stamp

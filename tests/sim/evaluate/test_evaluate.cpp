@@ -279,7 +279,7 @@ TEST(Evaluate, BoardPoseRefusesInvalidRowsAndGaps) {
 // POS-006: the evaluation's ground is the control points' ground (ground/gcp.hpp siteTerrain, one
 // definition): deterministic, the site's height within the relief amplitude.
 TEST(Evaluate, SiteTerrainIsDeterministicAndGentle) {
-  const lfe::sim::Site site{"Lhasa", 29.65, 91.1, 3650.0};
+  const lfe::sim::Site site{"Lhasa", 29.65, 91.1, 3650.0, {}};
   const auto h = lfe::sim::siteTerrain(site, 7, 40.0);
   const auto h2 = lfe::sim::siteTerrain(site, 7, 40.0);
   const double lat = 29.65 * lfe::sim::kDegHost, lon = 91.1 * lfe::sim::kDegHost;
