@@ -200,17 +200,39 @@ lfe::sim::GroundSeriesOptions seriesOptions(const std::vector<std::string>& tele
 
 // invert-attitude: camera attitude per window of each control-point file (seed eq. 5), then the
 // series internal (reference) datum -> camera (docs/design/external-fit.md).
+// The smoothing window of the ground's attitude processing: the hold less 1 s at each end by
+// default (docs/design/positioning.md "Attitude smoothing"); refused beyond the hold.
+double smoothingWindow(const lfe::sim::Scenario& sc, double asked_s, bool off) {
+  const double hold = sc.swing_hold_s;
+  const double w = off ? 0.0 : (asked_s >= 0.0 ? asked_s : std::max(hold - 2.0, 0.0));
+  if (w > hold) {
+    throw std::runtime_error("--smooth-window " + std::to_string(asked_s) + " s is longer than the side-swing hold (" +
+                             std::to_string(hold) + " s): the attitude is not smooth across the slew");
+  }
+  return w;
+}
+
 int invertAttitude(const std::string& scenario, double days, const std::vector<std::string>& gcp,
                    const std::vector<std::string>& replay, const std::vector<std::string>& truth,
-                   const lfe::sim::InversionOptions& o, const std::string& out, const std::string& attitudes) {
+                   const lfe::sim::InversionOptions& o, const std::string& out, const std::string& attitudes,
+                   double smooth_window_s, bool no_smooth) {
   if (replay.empty() == truth.empty()) throw std::runtime_error("give --replay or --truth (one of them)");
   lfe::sim::Scenario s = lfe::sim::loadScenario(scenario);
   if (days > 0.0) s.days = days;
+  lfe::sim::SmoothingOptions so;
+  so.window_s = replay.empty() ? 0.0 : smoothingWindow(s, smooth_window_s, no_smooth);
   std::vector<lfe::sim::ControlPointFile> files;  // read first: a bad file fails before the large CSVs
   for (const std::string& path : gcp) files.push_back(lfe::sim::readControlPoints(path));
   const lfe::sim::ScenarioModel model(s);
-  const lfe::sim::ReferenceAttitude ref =
-      replay.empty() ? lfe::sim::loadReferenceFromTruth(truth) : lfe::sim::loadReferenceFromReplay(replay);
+  // The reference-datum attitude: the truth's, the board's as the replay gives it, or (default with
+  // --replay) the board's smoothed over the pass's hold as the evaluation does (ground processing).
+  const lfe::sim::ReferenceAttitude ref = !replay.empty() && so.window_s > 0.0 ? lfe::sim::ReferenceAttitude{}
+                                          : replay.empty() ? lfe::sim::loadReferenceFromTruth(truth)
+                                                           : lfe::sim::loadReferenceFromReplay(replay);
+  const lfe::sim::BoardAttitude board_att = so.window_s > 0.0 ? lfe::sim::BoardAttitude::fromReplayCsvs(replay)
+                                                              : lfe::sim::BoardAttitude({});
+  const lfe::sim::PoseFunction truth_pose = lfe::sim::truthPose(model);
+  const lfe::sim::PoseFunction board_pose = lfe::sim::boardPose(board_att, truth_pose);
   std::vector<lfe::sim::DatumSample> series;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> af(nullptr, &std::fclose);
   if (!attitudes.empty()) {
@@ -227,11 +249,22 @@ int invertAttitude(const std::string& scenario, double days, const std::vector<s
     }
     // The truth pose's body attitude turns the lever arm: the plan must be generate's (same --days).
     const auto& plan = model.manoeuvres();
-    if (std::none_of(plan.begin(), plan.end(), [&](const lfe::sim::Manoeuvre& m) {
-          return m.site == f.site && m.t_begin_s <= f.t0_gps_s && f.t0_gps_s <= m.t_end_s;
-        })) {
+    const auto man = std::find_if(plan.begin(), plan.end(), [&](const lfe::sim::Manoeuvre& m) {
+      return m.site == f.site && m.t_begin_s <= f.t0_gps_s && f.t0_gps_s <= m.t_end_s;
+    });
+    if (man == plan.end()) {
       throw std::runtime_error("'" + path + "': the scenario plans no manoeuvre over " + f.site +
                                " at this pass (give the scenario and --days of lfe-sim generate)");
+    }
+    lfe::sim::PoseFunction smoothed;
+    if (so.window_s > 0.0) {
+      try {
+        smoothed = lfe::sim::smoothedPose(board_pose, truth_pose, man->t_centre_gps_s, so);
+      } catch (const lfe::sim::BoardAttitudeUnavailable& e) {
+        std::printf("%s %s: no smoothed reference attitude (%s): left out of the series\n", f.site.c_str(),
+                    f.pass_id.c_str(), e.what());
+        continue;
+      }
     }
     const lfe::sim::PushbroomCamera cam(s.camera_model, lfe::sim::truthPose(model), model.frames(), f.t0_gps_s);
     for (const lfe::sim::WindowAttitude& w : lfe::sim::invertAttitude(f, cam, o)) {
@@ -252,7 +285,9 @@ int invertAttitude(const std::string& scenario, double days, const std::vector<s
                      c(1, 1), c(1, 2), c(2, 2), w.used, w.rejected, w.rms_px, w.rms_arcsec);
       }
       lfe::Quat q_ref;
-      if (!ref.at(w.t_gps_s, q_ref)) {
+      if (smoothed) {
+        q_ref = smoothed(w.t_gps_s, 0.0).q_gcrs_from_body;
+      } else if (!ref.at(w.t_gps_s, q_ref)) {
         std::printf("  no reference attitude at %.3f: left out of the series\n", w.t_gps_s);
         continue;
       }
@@ -359,6 +394,11 @@ int main(int argc, char** argv) {
   inv->add_option("--out", i_out, "series CSV to write")->required();
   inv->add_option("--attitudes", i_att, "also write the per-window attitudes and covariances (CSV)");
   inv->add_option("--window", io.window_s, "[s] sub-window length; 0: the whole pass")->check(CLI::NonNegativeNumber)->capture_default_str();
+  double i_window = -1.0;
+  bool i_no_smooth = false;
+  inv->add_option("--smooth-window", i_window, "[s] with --replay: the board's attitude smoothed over this window around "
+                  "each pass, as evaluate does (default: the side-swing hold minus 2 s; 0: none)")->check(CLI::NonNegativeNumber);
+  inv->add_flag("--no-smooth", i_no_smooth, "with --replay: the board's attitude at the window's time, unsmoothed");
   inv->add_option("--reject-k", io.reject_k, "reject |residual| > k robust sigma")->check(CLI::Range(2.0, 100.0))->capture_default_str();
 
   auto* fx = app.add_subcommand("fit-external", "external datum model (reference -> camera) from invert-attitude "
@@ -461,21 +501,11 @@ int main(int argc, char** argv) {
     if (b->parsed()) return build(internal, external, table_id, from, until, created, out);
     if (s->parsed()) return show(path);
     if (ev->parsed()) return evaluateInternal(ev_truth, ev_model);
-    if (inv->parsed()) return invertAttitude(i_scenario, i_days, i_gcp, i_replay, i_truth, io, i_out, i_att);
+    if (inv->parsed()) return invertAttitude(i_scenario, i_days, i_gcp, i_replay, i_truth, io, i_out, i_att, i_window, i_no_smooth);
 
     if (pe->parsed()) {
       po.grid.grid_samples = po.grid.grid_lines;
-      {
-        const lfe::sim::Scenario sc = lfe::sim::loadScenario(pe_scenario);
-        // Default window: the hold less 1 s at each end (the star trackers' 4 Hz samples and the
-        // board's interpolation must not reach into the slew).
-        const double hold = sc.swing_hold_s;
-        po.smoothing.window_s = pe_no_smooth ? 0.0 : (pe_window >= 0.0 ? pe_window : std::max(hold - 2.0, 0.0));
-        if (po.smoothing.window_s > hold) {
-          throw std::runtime_error("--smooth-window " + std::to_string(pe_window) + " s is longer than the side-swing hold (" +
-                                   std::to_string(hold) + " s): the attitude is not smooth across the slew");
-        }
-      }
+      po.smoothing.window_s = smoothingWindow(lfe::sim::loadScenario(pe_scenario), pe_window, pe_no_smooth);
       if (pe_gps) {
         const lfe::sim::Scenario sc = lfe::sim::loadScenario(pe_scenario);
         po.gps_sigma_m = sc.gps_sigma_position_m;
