@@ -67,6 +67,7 @@ expect "$out/stdout" "all checks passed" "the fitted table is not accepted as th
 scen="$(cd "$(dirname "$0")/.." && pwd)/sim/scenarios/paper-like.json"
 check 0 "invert-attitude --help" "$g" invert-attitude --help
 expect "$out/stdout" "--gcp" "invert-attitude --help does not list --gcp"
+expect "$out/stdout" "--smooth-window" "invert-attitude --help does not list --smooth-window"
 printf 'format,lfe-gcp-1\nsite,Lhasa\n' >"$out/short-gcp.csv"
 check 1 "invert-attitude of a truncated control-point file" "$g" invert-attitude --scenario "$scen" --gcp "$out/short-gcp.csv" --truth "$out/short-gcp.csv" --out "$out/s.csv"
 expect "$out/stderr" "short-gcp.csv' line 3" "truncated control points: the error does not name the file and line"

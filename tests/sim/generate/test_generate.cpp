@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -284,7 +285,50 @@ TEST(Generate, BadScenarioNamesFileAndField) {
               "heads.A.deformation_arcsec.x");
   expectError("{\"format\": \"lfe-scenario-1\", \"reference\": \"XY\"}", "reference");
   expectError("not json", "not valid JSON");
+  expectError("{\"format\": \"lfe-scenario-1\", \"side_swing\": {\"sites\": [{\"name\": \"X\", \"days\": [0]}]}}",
+              "side_swing.sites[X].days");
+  expectError("{\"format\": \"lfe-scenario-1\", \"side_swing\": {\"sites\": [{\"name\": \"X\", \"days\": 3}]}}",
+              "side_swing.sites[X].days");
   std::system(("rm -rf " + dir).c_str());
+}
+
+// GEN-010: the tasking plan (sites[].days): a site is imaged only on its days, and on a day a
+// competing site gives up, the other is imaged; the paper-like plan images all nine sites on the
+// demo's held-out days 5, 6, 8, 9, 10 and seven on its fit days 1-4, 7.
+TEST(Generate, TaskingPlanDecidesTheSitesOfADay) {
+  lfe::sim::Scenario s = lfe::sim::loadScenario(paperLike());
+  auto dayOf = [&](double t) { return static_cast<int>(std::floor((t - s.t_start_gps_s) / 86400.0)) + 1; };
+  const lfe::sim::ScenarioModel plan(s);
+  std::set<std::string> held, fit;
+  for (const lfe::sim::Manoeuvre& m : plan.manoeuvres()) {
+    const int d = dayOf(m.t_centre_gps_s);
+    for (const lfe::sim::Site& st : s.sites) {
+      if (st.name == m.site && !st.days.empty()) {
+        CHECK_TRUE_TEXT(std::find(st.days.begin(), st.days.end(), d) != st.days.end(), m.site.c_str());
+      }
+    }
+    (d == 5 || d == 6 || d >= 8 ? held : fit).insert(m.site);
+  }
+  LONGS_EQUAL(9, held.size());
+  LONGS_EQUAL(7, fit.size());
+  // Without the plan the first-come rule gives day 1's shared pass to Beijing, never to Songshan.
+  for (lfe::sim::Site& st : s.sites) st.days.clear();
+  s.days = 1;
+  const lfe::sim::ScenarioModel free(s);
+  bool beijing = false, songshan = false;
+  for (const lfe::sim::Manoeuvre& m : free.manoeuvres()) beijing |= m.site == "Beijing", songshan |= m.site == "Songshan";
+  CHECK(beijing && !songshan);
+  // Beijing kept off day 1: that pass goes to another site of the cluster.
+  for (lfe::sim::Site& st : s.sites) {
+    if (st.name == "Beijing") st.days = {2};
+  }
+  const lfe::sim::ScenarioModel planned(s);
+  bool other = false;
+  for (const lfe::sim::Manoeuvre& m : planned.manoeuvres()) {
+    CHECK(m.site != "Beijing");
+    other |= m.site == "Songshan" || m.site == "Anyang" || m.site == "Taiyuan" || m.site == "Dongying";
+  }
+  CHECK(other);
 }
 
 // GEN-009: Earth-limb blinding from the geometry, by hand: at 490 km the Earth's disc has a radius
