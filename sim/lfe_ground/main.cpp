@@ -4,6 +4,7 @@
 //   lfe-ground table build --internal MODEL.json [--external MODEL.json] --table-id N
 //                          --valid-from GPS_S --valid-until GPS_S [--created GPS_S] --out TABLE.bin
 //   lfe-ground table show TABLE.bin
+//   lfe-ground fit-external --series SERIES.csv [...] --out MODEL.json [--report R.json] [--plots DIR]
 //   lfe-ground invert-attitude --scenario S.json [--days N] --gcp FILE [--gcp FILE ...]
 //                              (--replay R.csv ... | --truth day-NN.csv ...) --out SERIES.csv [--window S]
 // Tables are encoded and validated by fsw's own codec (fsw/table): what build writes is exactly
@@ -34,6 +35,7 @@
 #include "ground/attitude_inversion.hpp"
 #include "ground/board_pose.hpp"
 #include "ground/evaluate.hpp"
+#include "ground/external_fit.hpp"
 #include "ground/scenario.hpp"
 #include "core/geometry.hpp"
 #include "table/table.hpp"
@@ -58,10 +60,13 @@ int build(const std::string& internal, const std::string& external, unsigned tab
       t = e;
       t.set_mask = static_cast<uint8_t>(ext);
     } else {
-      if (e.harmonics != t.harmonics || e.phase_source != t.phase_source || e.reference != t.reference ||
-          e.t0_gps_s != t.t0_gps_s || e.omega0_rad_s != t.omega0_rad_s) {
-        throw std::runtime_error("internal and external models differ in M, phase or reference: one table has one of each");
+      if (e.phase_source != t.phase_source || e.reference != t.reference || e.t0_gps_s != t.t0_gps_s ||
+          e.omega0_rad_s != t.omega0_rad_s) {
+        throw std::runtime_error("internal and external models differ in phase or reference: one table has one of each");
       }
+      // One M per table: the smaller model's harmonics above its own M are zero (exactly the same
+      // model; loadModelFile leaves them 0).
+      t.harmonics = std::max(t.harmonics, e.harmonics);
       t.sets[static_cast<int>(lfe::SetId::Ext)] = e.sets[static_cast<int>(lfe::SetId::Ext)];
       t.set_mask = static_cast<uint8_t>(t.set_mask | ext);
       t.ext_cover_start_rad = e.ext_cover_start_rad;
@@ -216,17 +221,39 @@ lfe::sim::GroundSeriesOptions seriesOptions(const std::vector<std::string>& tele
 
 // invert-attitude: camera attitude per window of each control-point file (seed eq. 5), then the
 // series internal (reference) datum -> camera (docs/design/external-fit.md).
+// The smoothing window of the ground's attitude processing: the hold less 1 s at each end by
+// default (docs/design/positioning.md "Attitude smoothing"); refused beyond the hold.
+double smoothingWindow(const lfe::sim::Scenario& sc, double asked_s, bool off) {
+  const double hold = sc.swing_hold_s;
+  const double w = off ? 0.0 : (asked_s >= 0.0 ? asked_s : std::max(hold - 2.0, 0.0));
+  if (w > hold) {
+    throw std::runtime_error("--smooth-window " + std::to_string(asked_s) + " s is longer than the side-swing hold (" +
+                             std::to_string(hold) + " s): the attitude is not smooth across the slew");
+  }
+  return w;
+}
+
 int invertAttitude(const std::string& scenario, double days, const std::vector<std::string>& gcp,
                    const std::vector<std::string>& replay, const std::vector<std::string>& truth,
-                   const lfe::sim::InversionOptions& o, const std::string& out, const std::string& attitudes) {
+                   const lfe::sim::InversionOptions& o, const std::string& out, const std::string& attitudes,
+                   double smooth_window_s, bool no_smooth) {
   if (replay.empty() == truth.empty()) throw std::runtime_error("give --replay or --truth (one of them)");
   lfe::sim::Scenario s = lfe::sim::loadScenario(scenario);
   if (days > 0.0) s.days = days;
+  lfe::sim::SmoothingOptions so;
+  so.window_s = replay.empty() ? 0.0 : smoothingWindow(s, smooth_window_s, no_smooth);
   std::vector<lfe::sim::ControlPointFile> files;  // read first: a bad file fails before the large CSVs
   for (const std::string& path : gcp) files.push_back(lfe::sim::readControlPoints(path));
   const lfe::sim::ScenarioModel model(s);
-  const lfe::sim::ReferenceAttitude ref =
-      replay.empty() ? lfe::sim::loadReferenceFromTruth(truth) : lfe::sim::loadReferenceFromReplay(replay);
+  // The reference-datum attitude: the truth's, the board's as the replay gives it, or (default with
+  // --replay) the board's smoothed over the pass's hold as the evaluation does (ground processing).
+  const lfe::sim::ReferenceAttitude ref = !replay.empty() && so.window_s > 0.0 ? lfe::sim::ReferenceAttitude{}
+                                          : replay.empty() ? lfe::sim::loadReferenceFromTruth(truth)
+                                                           : lfe::sim::loadReferenceFromReplay(replay);
+  const lfe::sim::BoardAttitude board_att = so.window_s > 0.0 ? lfe::sim::BoardAttitude::fromReplayCsvs(replay)
+                                                              : lfe::sim::BoardAttitude({});
+  const lfe::sim::PoseFunction truth_pose = lfe::sim::truthPose(model);
+  const lfe::sim::PoseFunction board_pose = lfe::sim::boardPose(board_att, truth_pose);
   std::vector<lfe::sim::DatumSample> series;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> af(nullptr, &std::fclose);
   if (!attitudes.empty()) {
@@ -243,11 +270,22 @@ int invertAttitude(const std::string& scenario, double days, const std::vector<s
     }
     // The truth pose's body attitude turns the lever arm: the plan must be generate's (same --days).
     const auto& plan = model.manoeuvres();
-    if (std::none_of(plan.begin(), plan.end(), [&](const lfe::sim::Manoeuvre& m) {
-          return m.site == f.site && m.t_begin_s <= f.t0_gps_s && f.t0_gps_s <= m.t_end_s;
-        })) {
+    const auto man = std::find_if(plan.begin(), plan.end(), [&](const lfe::sim::Manoeuvre& m) {
+      return m.site == f.site && m.t_begin_s <= f.t0_gps_s && f.t0_gps_s <= m.t_end_s;
+    });
+    if (man == plan.end()) {
       throw std::runtime_error("'" + path + "': the scenario plans no manoeuvre over " + f.site +
                                " at this pass (give the scenario and --days of lfe-sim generate)");
+    }
+    lfe::sim::PoseFunction smoothed;
+    if (so.window_s > 0.0) {
+      try {
+        smoothed = lfe::sim::smoothedPose(board_pose, truth_pose, man->t_centre_gps_s, so);
+      } catch (const lfe::sim::BoardAttitudeUnavailable& e) {
+        std::printf("%s %s: no smoothed reference attitude (%s): left out of the series\n", f.site.c_str(),
+                    f.pass_id.c_str(), e.what());
+        continue;
+      }
     }
     const lfe::sim::PushbroomCamera cam(s.camera_model, lfe::sim::truthPose(model), model.frames(), f.t0_gps_s);
     for (const lfe::sim::WindowAttitude& w : lfe::sim::invertAttitude(f, cam, o)) {
@@ -268,7 +306,9 @@ int invertAttitude(const std::string& scenario, double days, const std::vector<s
                      c(1, 1), c(1, 2), c(2, 2), w.used, w.rejected, w.rms_px, w.rms_arcsec);
       }
       lfe::Quat q_ref;
-      if (!ref.at(w.t_gps_s, q_ref)) {
+      if (smoothed) {
+        q_ref = smoothed(w.t_gps_s, 0.0).q_gcrs_from_body;
+      } else if (!ref.at(w.t_gps_s, q_ref)) {
         std::printf("  no reference attitude at %.3f: left out of the series\n", w.t_gps_s);
         continue;
       }
@@ -390,7 +430,30 @@ int main(int argc, char** argv) {
   inv->add_option("--out", i_out, "series CSV to write")->required();
   inv->add_option("--attitudes", i_att, "also write the per-window attitudes and covariances (CSV)");
   inv->add_option("--window", io.window_s, "[s] sub-window length; 0: the whole pass")->check(CLI::NonNegativeNumber)->capture_default_str();
+  double i_window = -1.0;
+  bool i_no_smooth = false;
+  inv->add_option("--smooth-window", i_window, "[s] with --replay: the board's attitude smoothed over this window around "
+                  "each pass, as evaluate does (default: the side-swing hold minus 2 s; 0: none)")->check(CLI::NonNegativeNumber);
+  inv->add_flag("--no-smooth", i_no_smooth, "with --replay: the board's attitude at the window's time, unsmoothed");
   inv->add_option("--reject-k", io.reject_k, "reject |residual| > k robust sigma")->check(CLI::Range(2.0, 100.0))->capture_default_str();
+
+  auto* fx = app.add_subcommand("fit-external", "external datum model (reference -> camera) from invert-attitude "
+                                                "series over the imaged part of the orbit (seed 2.3; docs/design/external-fit.md)");
+  std::vector<std::string> x_series;
+  std::string x_out, x_ref = "BC", x_report, x_plots;
+  lfe::sim::ExternalFitOptions xo;
+  fx->add_option("--series", x_series, "series CSV of lfe-ground invert-attitude; repeatable")->required()->check(CLI::ExistingFile);
+  fx->add_option("--out", x_out, "model file to write (lfe-model-1 with the Ext set and its coverage)")->required();
+  fx->add_option("--reference", x_ref, "reference datum the series was formed against (the internal model's)")
+      ->check(CLI::IsMember({"AB", "AC", "BC"}))->capture_default_str();
+  fx->add_option("--max-harmonics", xo.max_harmonics, "largest M of any candidate")->check(CLI::Range(0, lfe::kMaxHarmonics))->capture_default_str();
+  fx->add_option("--rank", xo.forced_rank, "use this many parameters per axis (no selection)")->check(CLI::Range(1, 2 * lfe::kMaxHarmonics + 1));
+  fx->add_option("--max-condition", xo.max_condition, "kept combinations within this eigenvalue ratio of the best")
+      ->check(CLI::Range(1.0, 1e15))->capture_default_str();
+  fx->add_option("--reject-sigma", xo.reject_sigma, "outlier rule: |residual / sigma| > k robust sigma")->check(CLI::Range(2.0, 100.0))->capture_default_str();
+  fx->add_option("--min-windows", xo.min_windows, "fewer usable windows: error")->check(CLI::Range(2, 1000000))->capture_default_str();
+  fx->add_option("--report", x_report, "JSON report (docs/icd/ground-products.md)");
+  fx->add_option("--plots", x_plots, "directory for the series-and-fit figure fit-Ext.png");
 
   auto* pe = app.add_subcommand("evaluate", "positioning without control points per calibration pass, before/after "
                                             "(seed Tables 1-2; docs/design/positioning.md)");
@@ -406,6 +469,13 @@ int main(int argc, char** argv) {
   pe->add_option("--out", pe_out, "output directory: evaluate.json")->required();
   pe->add_option("--lines", po.grid.lines, "scene length in lines")->check(CLI::Range(2, 10000000))->capture_default_str();
   pe->add_option("--grid", po.grid.grid_lines, "grid points per side (lines and samples)")->check(CLI::Range(2, 101))->capture_default_str();
+  double pe_window = -1.0;
+  bool pe_no_smooth = false;
+  pe->add_option("--smooth-window", pe_window, "[s] ground attitude smoothing window centred on each scene "
+                 "(default: the scenario's side-swing hold minus 2 s; 0: none)")->check(CLI::NonNegativeNumber);
+  pe->add_option("--smooth-degree", po.smoothing.degree, "polynomial degree per axis of the smoothing")
+      ->check(CLI::Range(0, 5))->capture_default_str();
+  pe->add_flag("--no-smooth", pe_no_smooth, "project with the board's attitude line by line (window 0)");
   pe->add_flag("--gps-noise", pe_gps, "add a GPS position error per scene, N(0, the scenario's gps sigma) per axis");
 
   CLI11_PARSE(app, argc, argv);
@@ -436,6 +506,17 @@ int main(int argc, char** argv) {
       if (!f_plots.empty()) std::printf("plots: %s\n", plots.c_str());
       return 0;
     }
+    if (fx->parsed()) {
+      xo.reference = static_cast<lfe::Pair>(x_ref == "AB" ? 0 : (x_ref == "AC" ? 1 : 2));
+      const lfe::sim::SetSeries series = lfe::sim::readExternalSeries(x_series);
+      const lfe::sim::ExternalFitResult r = lfe::sim::fitExternal(series, xo);
+      lfe::sim::saveModelFile(x_out, r.model);
+      if (!x_report.empty()) lfe::sim::writeExternalFitReport(x_report, r, x_series);
+      std::fputs(lfe::sim::formatExternalFitSummary(r).c_str(), stdout);
+      std::printf("model: %s%s%s\n", x_out.c_str(), x_report.empty() ? "" : ", report: ", x_report.c_str());
+      if (!x_plots.empty()) std::printf("plots: %s\n", lfe::sim::plotExternalFit(x_plots, series, r).c_str());
+      return 0;
+    }
     if (up->parsed()) {
       uo.activate_at = up_activate_at >= 0.0;
       uo.activate_at_gps_s = up_activate_at;
@@ -461,10 +542,11 @@ int main(int argc, char** argv) {
     if (b->parsed()) return build(internal, external, table_id, from, until, created, out);
     if (s->parsed()) return show(path);
     if (ev->parsed()) return evaluateInternal(ev_truth, ev_model);
-    if (inv->parsed()) return invertAttitude(i_scenario, i_days, i_gcp, i_replay, i_truth, io, i_out, i_att);
+    if (inv->parsed()) return invertAttitude(i_scenario, i_days, i_gcp, i_replay, i_truth, io, i_out, i_att, i_window, i_no_smooth);
 
     if (pe->parsed()) {
       po.grid.grid_samples = po.grid.grid_lines;
+      po.smoothing.window_s = smoothingWindow(lfe::sim::loadScenario(pe_scenario), pe_window, pe_no_smooth);
       if (pe_gps) {
         const lfe::sim::Scenario sc = lfe::sim::loadScenario(pe_scenario);
         po.gps_sigma_m = sc.gps_sigma_position_m;
