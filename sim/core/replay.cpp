@@ -236,6 +236,7 @@ ReplaySummary runReplay(const ReplayOptions& opt) {
     ++sum.cycles;
     for (unsigned f = o.flags; f != 0u; f &= f - 1u) ++sum.flag_counts[__builtin_ctz(f)];  // set bits
     if (csv) rows.row(o, opt.hex);
+    if (opt.on_cycle) opt.on_cycle(o);
   };
   while (!stream.exhausted()) {
     double t_next = 0.0;

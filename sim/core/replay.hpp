@@ -27,6 +27,9 @@ struct ReplayOptions {
   Mission mission = defaultMission();
   // Called every ~1% of the file with the fraction read (progress on long replays).
   std::function<void(double)> progress;
+  // Called with every cycle's output, in cycle order (tools that score the outputs in memory,
+  // e.g. the fault campaign, instead of reading the CSV back).
+  std::function<void(const CycleOutput&)> on_cycle;
 };
 
 struct ReplaySummary {
