@@ -38,6 +38,17 @@ add_executable(lfe-bench bench/lfe_bench.cpp ${LFE_TARGET_STARTUP})
 target_link_libraries(lfe-bench PRIVATE lfe_sim_core)
 target_compile_options(lfe-bench PRIVATE -Wall -Wextra -Werror)
 
+# lfe-faults: the fault campaign (docs/design/faults.md; host only: it forks a process per case).
+if(NOT LFE_PLATFORM)
+  add_library(lfe_sim_faults STATIC faults/score.cpp faults/cases.cpp)
+  target_include_directories(lfe_sim_faults PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(lfe_sim_faults PUBLIC lfe_sim_core)
+  target_compile_options(lfe_sim_faults PRIVATE -Wall -Wextra -Werror)
+  add_executable(lfe-faults faults/main.cpp)
+  target_link_libraries(lfe-faults PRIVATE lfe_sim_faults)
+  target_compile_options(lfe-faults PRIVATE -Wall -Wextra -Werror)
+endif()
+
 if(LFE_WITH_GROUND)
   add_executable(lfe-ground lfe_ground/main.cpp)
   target_link_libraries(lfe-ground PRIVATE lfe_sim_ground)
