@@ -92,15 +92,19 @@ bool RecordedStream::readFrame(Frame& out) {
     if (frame_ok && fixed != 0) {
       frame_ok = total == fixed;       // our packet types have one size each
     } else if (frame_ok) {
-      // Another APID: only a complete frame whose CRC checks (a cut one cannot be told from noise).
-      frame_ok = total >= kPrimaryHeaderBytes + 2 && total <= kMaxPacketBytes && total <= avail &&
-                 crcMatches(p, total);
+      // Another APID: only a complete frame whose CRC checks (a cut one cannot be told from noise),
+      // and not while resynchronising: there a CRC-16 alone passes about one candidate position
+      // in 65,536, and a false frame of up to 4 KiB would swallow the good packets inside it.
+      frame_ok = !resyncing_ && total >= kPrimaryHeaderBytes + 2 && total <= kMaxPacketBytes &&
+                 total <= avail && crcMatches(p, total);
     }
     if (!frame_ok) {
       ++scan_;  // cannot start a packet: resynchronise
       ++stats_.bytes_skipped;
+      resyncing_ = true;
       continue;
     }
+    resyncing_ = false;
     const size_t take = total <= avail ? total : avail;
     if (take < total) {
       ++stats_.truncated_tail;

@@ -3,8 +3,9 @@
 //
 // Framing: each packet's length comes from its primary header, and is trusted only when it
 // equals the fixed size of the mission packet type its APID names, or, for another APID, when the
-// frame's CRC-16 checks. A position that cannot start such a frame is skipped byte by byte until
-// one can; the skipped bytes are counted (bytes_read = bytes_framed + bytes_skipped), never
+// frame's CRC-16 checks and the framer is not resynchronising (from a skipped byte until the next
+// frame of a mission APID: a CRC-16 match alone is too weak there). A position that cannot start
+// such a frame is skipped byte by byte until one can; the skipped bytes are counted (bytes_read = bytes_framed + bytes_skipped), never
 // silently dropped. A last frame cut by the end of the file is delivered (the codec then rejects
 // it as truncated). Demultiplexing by APID: star-sensor APIDs to the star port, the GPS APID to
 // the GPS port, any other APID to the star port, where the codec rejects it (WrongApid) and the
@@ -98,6 +99,7 @@ class RecordedStream {
   uint64_t window_base_ = 0;
   uint64_t scan_ = 0;  // file offset of the first octet not yet framed
   bool eof_ = false;
+  bool resyncing_ = false;  // the last octet looked at was skipped: only mission APIDs frame
   // Every framed packet in arrival order, numbered from 0, in a ring (a power of two, doubled
   // when full): [delivered_, framed_) is read ahead of delivery (one packet, or two while deciding
   // whether a far time tag starts a gap in the recording or is a single wrong tag); before
