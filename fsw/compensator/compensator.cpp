@@ -50,6 +50,17 @@ int headCount(unsigned mask) {
 
 int headOf(unsigned mask) { return mask == 1u ? 0 : (mask == 2u ? 1 : 2); }
 
+// CMP-013: a new fix's argument of latitude must agree with the last accepted fix's propagated to
+// it. On a LEO orbit the two differ by far less over gps_max_age_s (osculating rate: e n^2 dt^2,
+// 4e-4 rad at e = 0.1 and 60 s; J2 and GPS noise below 1e-4 rad); a larger step is a position
+// jump that the orbit-plane check cannot see, and 1e-3 rad of phase moves a correction by < 0.1".
+constexpr double kMaxGpsPhaseStep_rad = 1e-3;
+
+bool phaseContinues(const OrbitPhase& last, double dt_s, double u_rad) {
+  const double d = wrapTwoPi(u_rad - propagatePhase(last.u_rad, last.u_rate_rad_s, dt_s));
+  return d <= kMaxGpsPhaseStep_rad || d >= math::kTwoPi - kMaxGpsPhaseStep_rad;
+}
+
 bool isUnit(const WireQuat& q) {
   const double n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
   return std::isfinite(n2) && std::fabs(n2 - 1.0) <= kQuatConfigTolerance;
@@ -209,6 +220,9 @@ Reject Compensator::ingestGps(const GpsFix& fix) {
     reason = Reject::OutOfRange;
   } else if (!orbitPhaseOf(fix.r_ecef_m, fix.v_ecef_m_s, phase)) {
     reason = Reject::OutOfRange;
+  } else if (have_gps_ && fix.t_s - gps_t_s_ <= config_.gps_max_age_s &&
+             !phaseContinues(gps_phase_, fix.t_s - gps_t_s_, phase.u_rad)) {
+    reason = Reject::OutOfRange;  // a position jump (CMP-013)
   }
   if (reason == Reject::None) {
     have_gps_ = true;

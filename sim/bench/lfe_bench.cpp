@@ -12,6 +12,7 @@
 // Instruction counts: run under `valgrind --tool=callgrind` for two N and take the difference
 // quotient (the preparation is the same for every N, so it cancels).
 #include <chrono>
+#include <cmath>
 #include <cinttypes>
 #include <cstdio>
 #include <cstdlib>
@@ -46,12 +47,20 @@ struct PreparedCycle {
   lfe::GpsFix gps;
 };
 
-constexpr int kPrepared = 1000;  // 100 s of inputs, replayed in blocks shifted in time
+// Cycles of prepared inputs, replayed in blocks shifted in time: one orbit (to the nearest cycle),
+// so that the phase of the GPS fixes carries on across a block boundary as the board expects (it
+// refuses a fix whose argument of latitude jumps against the last one, CMP-013; 100-s blocks did).
+int preparedCycles(const lfe::sim::SimpleScenario& s) {
+  const double du = lfe::sim::orbitAt(s, s.t_start_s + 1.0).u_rad - lfe::sim::orbitAt(s, s.t_start_s).u_rad;
+  const double rate = du > 0.0 ? du : du + 2.0 * M_PI;  // [rad/s]
+  return static_cast<int>(std::lround(2.0 * M_PI / rate / s.mission.cycle_period_s));
+}
 
 std::vector<PreparedCycle> prepare(const lfe::sim::SimpleScenario& s) {
-  std::vector<PreparedCycle> v(kPrepared);
+  const int prepared = preparedCycles(s);
+  std::vector<PreparedCycle> v(static_cast<size_t>(prepared));
   const double period = s.mission.cycle_period_s;
-  for (int i = 0; i < kPrepared; ++i) {
+  for (int i = 0; i < prepared; ++i) {
     PreparedCycle& c = v[static_cast<size_t>(i)];
     const double t = s.t_start_s + i * period;
     const lfe::sim::OrbitState o = lfe::sim::orbitAt(s, t);
@@ -88,7 +97,8 @@ int step(long n) {
     std::fprintf(stderr, "lfe-bench: setup failed\n");
     return 1;
   }
-  const double block_s = kPrepared * s.mission.cycle_period_s;
+  const long prepared = static_cast<long>(inputs.size());
+  const double block_s = static_cast<double>(prepared) * s.mission.cycle_period_s;
   std::vector<PreparedCycle> work = inputs;  // advanced in place by one block after each pass
   uint64_t checksum = 0;
   uint32_t bad = 0;
@@ -115,7 +125,7 @@ int step(long n) {
     if (++k == work.size()) {  // next pass over the prepared inputs, one block later in time
       k = 0;
       for (size_t j = 0; j < work.size(); ++j) {
-        const double base = static_cast<double>((i + 1) / kPrepared) * block_s;
+        const double base = static_cast<double>((i + 1) / prepared) * block_s;
         for (int h = 0; h < 3; ++h) work[j].star[h].t_s = inputs[j].star[h].t_s + base;
         work[j].gps.t_s = inputs[j].gps.t_s + base;
       }

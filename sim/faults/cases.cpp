@@ -492,11 +492,12 @@ std::vector<CaseDef> makeCases() {
                  expect(e, "cycles with phase_unavailable inside [600, 900)", 2407.0, static_cast<double>(unavailable));
                }});
 
-  c.push_back({"gps_position_jump", "FLT-111 (CMP-005, PHS)",
+  c.push_back({"gps_position_jump", "FLT-111 (CMP-013)",
                "the GPS position jumps 1000 km along track for 60 s (velocity unchanged; |r| stays inside the decoder's range)", w, w + 60.0, kGpsFlags, 1.5, 0,
                [w](const Recording& r) {
                  Setup s;
                  Boot b{r.telemetry, {}, nullptr};
+                 uint64_t n = 0;
                  for (Packet& p : b.telemetry) {
                    if (!isGps(p) || !within(r, p, w, w + 60.0)) continue;
                    editGps(p, [](GpsFix& x) {
@@ -504,8 +505,11 @@ std::vector<CaseDef> makeCases() {
                                                 x.v_ecef_m_s[2] * x.v_ecef_m_s[2]);
                      for (int i = 0; i < 3; ++i) x.r_ecef_m[i] += kGpsJumpM * x.v_ecef_m_s[i] / v;
                    });
+                   ++n;
                  }
-                 s.expected_accepted = b.telemetry.size();
+                 // Each jumped fix disagrees with the last good one (599 s), at most 60 s old (CMP-013).
+                 s.expected_accepted = b.telemetry.size() - n;
+                 s.expected_rejected["out_of_range"] = n;
                  s.boots.push_back(std::move(b));
                  return s;
                },
@@ -812,14 +816,15 @@ RunResult runBoots(const Recording& rec, const std::vector<Boot>& boots, const s
 }
 
 CaseResult runCase(const CaseDef& d, const Recording& rec, const std::vector<CycleOutput>& nominal,
-                   const std::string& dir) {
+                   const std::string& dir, bool no_excuse) {
+  const uint16_t excusing = no_excuse ? 0u : d.excusing;
   CaseResult r;
   r.name = d.name;
   r.requirement = d.requirement;
   r.description = d.description;
   r.fault_start_rel_s = d.start_rel;
   r.fault_end_rel_s = d.end_rel;
-  r.excusing_flags = flagNames(d.excusing);
+  r.excusing_flags = flagNames(excusing);
   r.max_recovery_s = d.max_recovery_s;
   const auto t_start = std::chrono::steady_clock::now();
   try {
@@ -835,7 +840,7 @@ CaseResult runCase(const CaseDef& d, const Recording& rec, const std::vector<Cyc
     for (const Switch& s : run.outcome.switches) r.table_ids.push_back(s.to);
     ScoreOptions so;
     so.period_s = rec.period;
-    so.excusing_flags = d.excusing;
+    so.excusing_flags = excusing;
     so.fault_start_s = rec.at(d.start_rel);
     so.fault_end_s = rec.at(d.end_rel);
     r.score = scoreOutputs(nominal, run.outcome.outputs, so);
@@ -858,7 +863,7 @@ CaseResult runCase(const CaseDef& d, const Recording& rec, const std::vector<Cyc
 // A case in its own process, so that a crash of the on-board code fails that case (FLT-001)
 // instead of ending the campaign.
 CaseResult runIsolated(const CaseDef& d, const Recording& rec, const std::vector<CycleOutput>& nominal,
-                       const std::string& dir) {
+                       const std::string& dir, bool no_excuse) {
   ensureDirectory(dir);
   const std::string result_path = dir + "/result.json";
   std::remove(result_path.c_str());
@@ -868,7 +873,7 @@ CaseResult runIsolated(const CaseDef& d, const Recording& rec, const std::vector
   if (pid == 0) {
     int rc = 0;
     try {
-      const CaseResult r = runCase(d, rec, nominal, dir);
+      const CaseResult r = runCase(d, rec, nominal, dir, no_excuse);
       std::ofstream f(result_path);
       f << toJson(r).dump();
       f.close();
@@ -893,7 +898,7 @@ CaseResult runIsolated(const CaseDef& d, const Recording& rec, const std::vector
     r.description = d.description;
     r.fault_start_rel_s = d.start_rel;
     r.fault_end_rel_s = d.end_rel;
-    r.excusing_flags = flagNames(d.excusing);
+    r.excusing_flags = flagNames(no_excuse ? 0u : d.excusing);
     r.max_recovery_s = d.max_recovery_s;
     if (WIFSIGNALED(status)) {
       r.signal = WTERMSIG(status);
@@ -1013,7 +1018,7 @@ CampaignReport runCampaign(const CampaignOptions& opt) {
   for (const CaseDef& d : cases()) {
     if (!opt.only.empty() && std::find(opt.only.begin(), opt.only.end(), d.name) == opt.only.end()) continue;
     const std::string dir = work + "/" + d.name;
-    CaseResult r = runIsolated(d, rec, nom.outcome.outputs, dir);
+    CaseResult r = runIsolated(d, rec, nom.outcome.outputs, dir, opt.no_excuse);
     if (!opt.keep) removeTree(dir);
     char line[200];
     std::snprintf(line, sizeof line, "faults: %-34s %s (%.1f s)", d.name, r.passed ? "passed" : "FAILED", r.wall_s);
@@ -1040,6 +1045,7 @@ nlohmann::json reportJson(const CampaignReport& rep, const CampaignOptions& opt)
   }
   return {{"tool", "lfe-faults"},
           {"threshold_arcsec", 1.0},
+          {"no_excuse", opt.no_excuse},
           {"reference", "the nominal run of the same recording (no fault), epoch by epoch; see docs/design/faults.md"},
           {"duration_s", opt.duration_s},
           {"recording", rep.recording},
