@@ -1,6 +1,6 @@
 # Thin wrapper: the build is CMake (CMakePresets.json). Both targets install what they need.
 .PHONY: all deps target-deps build test target-test demo clean \
-        fuzz-deps fuzz fuzz-seeds asan-test coverage-deps coverage
+        fuzz-deps fuzz fuzz-seeds asan-test coverage-deps coverage faults
 
 PRESET ?= host
 BUILD_DIR := build/host
@@ -62,6 +62,13 @@ coverage: deps coverage-deps
 
 demo: build
 	@./sim/scripts/demo.sh $(BUILD_DIR) build/demo
+
+# Fault campaign (docs/design/faults.md): one orbit, every case through the replay of the on-board
+# code; build/faults/report.json; fails when a case fails. Builds only the tool.
+faults: deps
+	@cmake --preset $(PRESET) >/dev/null
+	@cmake --build --preset $(PRESET) --target lfe-faults
+	@$(BUILD_DIR)/bin/lfe-faults --out build/faults
 
 clean:
 	rm -rf build

@@ -85,3 +85,8 @@ endif()
 if(NOT LFE_CPPUTEST_PREFIX)
   add_subdirectory(fuzz)
 endif()
+
+# The fault campaign's scorer (tests/sim/faults) links the campaign library.
+if(TARGET test_sim_faults)
+  target_link_libraries(test_sim_faults PRIVATE lfe_sim_faults)
+endif()

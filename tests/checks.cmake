@@ -42,3 +42,9 @@ add_test(NAME bench.replay
 add_test(NAME cli.evaluate
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/evaluate_cli_check.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/evaluate-cli-out)
+
+# FLT-001..006: the fault campaign (lfe-faults) on an 1800-s recording, help and errors, and the
+# scorer's self-check (docs/design/faults.md). `make faults` runs the full orbit.
+add_test(NAME faults.campaign
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/faults_check.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                 ${CMAKE_CURRENT_BINARY_DIR}/faults-out)

@@ -137,6 +137,7 @@ struct CampaignOptions {
   uint64_t seed = 1;
   std::vector<std::string> only;  // case names; empty: all
   bool keep = false;              // keep the per-case work files under out_dir/work
+  bool no_excuse = false;         // self-check: no flag excuses an output (cases that degrade must fail)
   std::function<void(const std::string&)> log;
 };
 

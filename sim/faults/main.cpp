@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   app.add_option("--case", opt.only, "run only this case (repeatable; --list names them)");
   app.add_flag("--list", list, "list the cases and exit");
   app.add_flag("--keep", opt.keep, "keep each case's telemetry, TC stream and store under <out>/work");
+  app.add_flag("--no-excuse", opt.no_excuse, "self-check of the scorer: no flag excuses an output more than 1\" "
+               "off the nominal, so every case whose fault degrades the output must fail");
   app.add_flag("--quiet", quiet, "no progress on stderr");
   CLI11_PARSE(app, argc, argv);
 

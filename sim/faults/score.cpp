@@ -124,7 +124,8 @@ Score scoreOutputs(const std::vector<CycleOutput>& nominal, const std::vector<Cy
   }
   s.recovered = any_after && last_bad_t < last_t;
   const double t_rec = last_bad_t + o.period_s;
-  s.recovery_s = t_rec > o.fault_end_s ? t_rec - o.fault_end_s : 0.0;
+  // In GPS seconds (~1.4e9) a double resolves 0.24 us: rounded to the microsecond.
+  s.recovery_s = t_rec > o.fault_end_s ? std::round((t_rec - o.fault_end_s) * 1e6) / 1e6 : 0.0;
   s.recovery_cycles = static_cast<uint64_t>(std::llround(s.recovery_s / o.period_s));
   return s;
 }
