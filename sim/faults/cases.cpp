@@ -361,7 +361,7 @@ std::vector<CaseDef> makeCases() {
                nullptr});
 
   c.push_back({"out_of_order_packets", "FLT-104 (CMP-003)",
-               "for 60 s each source's packets arrive in swapped pairs (the newer first)", w, w + 60.0,
+               "for 60 s every 2nd packet of each source arrives just after the next one of that source", w, w + 60.0,
                kHeadFlags | kGpsFlags, 1.0, 0,
                [w](const Recording& r) {
                  Setup s;
@@ -371,9 +371,12 @@ std::vector<CaseDef> makeCases() {
                    if (within(r, b.telemetry[i], w, w + 60.0)) by_source[b.telemetry[i].apid].push_back(i);
                  }
                  uint64_t pairs = 0;
+                 // The older packet of each pair arrives just after the newer one; nothing else
+                 // moves (swapping their places would hold back every packet between them too:
+                 // no packet arrives before its own time tag).
                  for (auto& [apid, idx] : by_source) {
                    for (size_t k = 0; k + 1 < idx.size(); k += 2) {
-                     std::swap(b.telemetry[idx[k]].arrival_s, b.telemetry[idx[k + 1]].arrival_s);
+                     b.telemetry[idx[k]].arrival_s = b.telemetry[idx[k + 1]].arrival_s + 1e-6;
                      ++pairs;
                    }
                  }

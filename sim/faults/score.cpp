@@ -318,7 +318,7 @@ std::string formatTable(const CampaignReport& rep) {
     } else {
       std::snprintf(rec, sizeof rec, "never");
     }
-    std::snprintf(line, sizeof line, "%-34s %-4s %8llu %8llu %8llu %6llu %9.3f %9.3f %10s\n", c.name.c_str(),
+    std::snprintf(line, sizeof line, "%-34s %-4s %8llu %8llu %8llu %6llu %9.4f %9.4f %10s\n", c.name.c_str(),
                   c.passed ? "yes" : "NO", static_cast<unsigned long long>(c.packets.injected),
                   static_cast<unsigned long long>(c.packets.accepted),
                   static_cast<unsigned long long>(c.packets.rejected_total),
