@@ -12,7 +12,6 @@
 namespace {
 
 constexpr double kT0 = 1400000000.0;  // [s GPS]
-constexpr double kS = 0.7071067811865476;
 constexpr double kMu = 3.986004418e14;         // [m^3/s^2]
 constexpr double kA = 6.868e6;                 // [m] circular orbit radius (490 km)
 constexpr double kOmegaE = 7.2921151467e-5;    // [rad/s]
@@ -50,16 +49,11 @@ lfe::GpsFix fixAt(double t_s, double jump_along_track_m) {
   return g;
 }
 
-lfe::CompensatorConfig validConfig() {
-  lfe::CompensatorConfig c = lfe::defaultCompensatorConfig();
-  c.q_body_from_sensor[0] = lfe::WireQuat{1.0, 0.0, 0.0, 0.0};
-  c.q_body_from_sensor[1] = lfe::WireQuat{kS, kS, 0.0, 0.0};
-  c.q_body_from_sensor[2] = lfe::WireQuat{kS, 0.0, kS, 0.0};
-  return c;
-}
-
+// |a - b| on the circle (no fmod: the tests' libm use on the PowerPC target is sin/cos/sqrt only).
 double wrapDiff(double a, double b) {
-  const double d = std::fmod(a - b + 3.0 * M_PI, 2.0 * M_PI) - M_PI;
+  double d = a - b;
+  while (d > M_PI) d -= 2.0 * M_PI;
+  while (d < -M_PI) d += 2.0 * M_PI;
   return std::fabs(d);
 }
 
@@ -73,9 +67,7 @@ TEST_GROUP(CompensatorGpsJump){};
 // below the limit (1 km) is accepted. Once the last fix is too old, a fix is accepted whatever its
 // phase: the board cannot tell which of the two was wrong, and has flagged the gap meanwhile.
 TEST(CompensatorGpsJump, PositionJumpRefusedWhileTheLastFixIsUsable) {
-  lfe::Compensator c;
-  const lfe::CompensatorConfig cfg = validConfig();
-  CHECK(c.configure(cfg) == lfe::ConfigStatus::Ok);
+  lfe::Compensator c;  // the default limits (gps_max_age_s 60 s); no heads needed for the phase
   for (int k = 0; k < 10; ++k) {
     CHECK(c.ingestGps(fixAt(kT0 + k, k == 5 ? 1000.0 : 0.0)) == lfe::Reject::None);
   }

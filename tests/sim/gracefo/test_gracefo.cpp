@@ -244,7 +244,19 @@ void writeSyntheticDay(const std::string& dir) {
     const lfe::Quat q = q_i_from_sc(t);
     std::snprintf(b, sizeof b, "%d C 23 %.17g %.17g %.17g %.17g 1e-06 00000000\n", t, q.w(), q.x(), q.y(), q.z());
     scb << b;
-    std::snprintf(b, sizeof b, "%d C E 7000000 0 0 0 0 0 0 4000 6300 0 0 0 00000000\n", t);
+    // GNV1B: a circular orbit through (7000 km, 0, 0) with (0, 4000, 6300) m/s at 999 s, the
+    // Earth turning under it, so that each fix's argument of latitude carries on from the last
+    // (the board refuses a fix whose phase jumps, CMP-013).
+    const double we = 7.2921151467e-5, rad = 7e6, dt = t - 999.0;
+    const double vi[3] = {0.0, 4000.0 + we * rad, 6300.0};  // inertial velocity at 999 s
+    const double vn = std::sqrt(vi[1] * vi[1] + vi[2] * vi[2]), n = vn / rad;
+    const double ri_t[3] = {rad * std::cos(n * dt), rad * std::sin(n * dt) * vi[1] / vn, rad * std::sin(n * dt) * vi[2] / vn};
+    const double vi_t[3] = {-vn * std::sin(n * dt), vn * std::cos(n * dt) * vi[1] / vn, vn * std::cos(n * dt) * vi[2] / vn};
+    const double c = std::cos(we * dt), sn = std::sin(we * dt);
+    const double re[3] = {c * ri_t[0] + sn * ri_t[1], -sn * ri_t[0] + c * ri_t[1], ri_t[2]};
+    const double ve[3] = {c * vi_t[0] + sn * vi_t[1] + we * re[1], -sn * vi_t[0] + c * vi_t[1] - we * re[0], vi_t[2]};
+    std::snprintf(b, sizeof b, "%d C E %.17g %.17g %.17g 0 0 0 %.17g %.17g %.17g 0 0 0 00000000\n", t, re[0], re[1],
+                  re[2], ve[0], ve[1], ve[2]);
     gnv << b;
   }
   writeFile(dir + "/QSA1B_2018-05-22_C_04.txt", qsa.str());
