@@ -114,6 +114,8 @@ class UplinkTapSink final : public hal::TelemetrySink {
 
 }  // namespace
 
+const char* flagName(int bit) { return bit >= 0 && bit < 16 ? kFlagNames[bit] : "unknown"; }
+
 std::string csvHeader(bool hex) {
   const char* u = hex ? "rad" : "arcsec";
   std::string h = "t_gps_s,qw,qx,qy,qz,mode,flags,table_id,phase_rad,extrapolated_mask,iba_valid_mask";

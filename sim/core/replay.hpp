@@ -67,6 +67,9 @@ std::string formatSummary(const ReplaySummary& s);
 std::string formatPacketAccounting(const CompensatorCounters& counters, uint64_t received,
                                   const hal::host::StreamStats& stream);
 
+// Stable snake_case name of output flag bit 0..15 ("attitude_valid", "degraded", ...; docs/icd/tm-packets.md).
+const char* flagName(int bit);
+
 // The CSV header and one row (shared by the tool and the golden test).
 std::string csvHeader(bool hex);
 std::string csvRow(const CycleOutput& out, bool hex);

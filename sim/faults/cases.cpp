@@ -61,30 +61,27 @@ bool within(const Recording& r, const Packet& p, double from_rel, double to_rel)
 
 // A packet decoded, changed and re-encoded with our encoder (which puts any value on the wire and
 // computes a valid CRC): the board's content checks see the fault, not the CRC.
-void editStar(Packet& p, const std::function<void(StarSample&)>& edit) {
-  StarSample s{};
-  if (hal::decodeStarSample(p.bytes.data(), p.bytes.size(), s) != Reject::None) {
-    throw std::runtime_error("editStar: the recording holds an invalid star-sensor packet");
+template <typename T>
+void editAs(Packet& p, Reject (*decode)(const uint8_t*, size_t, T&), size_t (*encode)(const T&, uint8_t*, size_t),
+            const std::function<void(T&)>& edit, const char* what) {
+  T x{};
+  if (decode(p.bytes.data(), p.bytes.size(), x) != Reject::None) {
+    throw std::runtime_error(std::string("the recording holds an invalid ") + what + " packet");
   }
-  edit(s);
-  uint8_t buf[hal::kStarSampleBytes];
-  const size_t n = hal::encodeStarSample(s, buf, sizeof buf);
-  if (n == 0) throw std::runtime_error("editStar: encoder refused the edited sample");
+  edit(x);
+  uint8_t buf[hal::kMaxMissionPacketBytes];
+  const size_t n = encode(x, buf, sizeof buf);
+  if (n == 0) throw std::runtime_error(std::string("the encoder refused an edited ") + what + " packet");
   p.bytes.assign(buf, buf + n);
-  p.t_s = s.t_s;
+  p.t_s = x.t_s;
+}
+
+void editStar(Packet& p, const std::function<void(StarSample&)>& edit) {
+  editAs<StarSample>(p, hal::decodeStarSample, hal::encodeStarSample, edit, "star-sensor");
 }
 
 void editGps(Packet& p, const std::function<void(GpsFix&)>& edit) {
-  GpsFix f{};
-  if (hal::decodeGpsFix(p.bytes.data(), p.bytes.size(), f) != Reject::None) {
-    throw std::runtime_error("editGps: the recording holds an invalid GPS packet");
-  }
-  edit(f);
-  uint8_t buf[hal::kGpsFixBytes];
-  const size_t n = hal::encodeGpsFix(f, buf, sizeof buf);
-  if (n == 0) throw std::runtime_error("editGps: encoder refused the edited fix");
-  p.bytes.assign(buf, buf + n);
-  p.t_s = f.t_s;
+  editAs<GpsFix>(p, hal::decodeGpsFix, hal::encodeGpsFix, edit, "GPS");
 }
 
 void sortByArrival(std::vector<Packet>& s) {
@@ -249,6 +246,28 @@ struct CaseDef {
 
 Boot wholeRecording(const Recording& r) { return Boot{r.telemetry, {}, nullptr}; }
 
+// The whole recording with this TC stream, released from the upload's start every second.
+Setup withCommands(const Recording& r, std::vector<Packet> cmds) {
+  retime(r, cmds, kUplinkStart, 1.0);
+  Setup s;
+  s.boots.push_back(Boot{r.telemetry, std::move(cmds), nullptr});
+  s.expected_accepted = r.telemetry.size();
+  return s;
+}
+
+uint64_t loadCount(const std::vector<Packet>& cmds) {
+  return static_cast<uint64_t>(std::count_if(cmds.begin(), cmds.end(), isLoad));
+}
+
+// One boot, `accepted` packets expected accepted and n refused with `reason`.
+Setup oneBoot(Boot b, uint64_t accepted, const std::string& reason, uint64_t n) {
+  Setup s;
+  s.expected_accepted = accepted;
+  s.expected_rejected[reason] = n;
+  s.boots.push_back(std::move(b));
+  return s;
+}
+
 // Telemetry of [from_rel, to_rel) of the recording (a boot's share around a restart).
 std::vector<Packet> slice(const Recording& r, double from_rel, double to_rel) {
   std::vector<Packet> out;
@@ -267,6 +286,31 @@ Setup dropWhere(const Recording& r, const std::function<bool(const Packet&)>& dr
   s.expected_accepted = b.telemetry.size();
   s.boots.push_back(std::move(b));
   return s;
+}
+
+// The recording with `edit` applied to every packet `pick` selects (in arrival order); an edited
+// packet for which edit returns true is expected to be refused with `reason`, every other one
+// accepted.
+Setup editEach(const Recording& r, const std::function<bool(const Packet&)>& pick,
+               const std::function<bool(Packet&)>& edit, const std::string& reason) {
+  Boot b{r.telemetry, {}, nullptr};
+  uint64_t refused = 0;
+  for (Packet& p : b.telemetry) {
+    if (pick(p) && edit(p)) ++refused;
+  }
+  const uint64_t accepted = b.telemetry.size() - refused;
+  return oneBoot(std::move(b), accepted, reason, refused);
+}
+
+// Head B's time tags in [from, to) moved by dt_s (the board's own clock stays right).
+Setup shiftHeadB(const Recording& r, double from_rel, double to_rel, double dt_s, const std::string& reason) {
+  return editEach(
+      r, [&](const Packet& p) { return isStar(p) && headOf(p) == 1 && within(r, p, from_rel, to_rel); },
+      [dt_s](Packet& p) {
+        editStar(p, [dt_s](StarSample& x) { x.t_s += dt_s; });
+        return true;
+      },
+      reason);
 }
 
 // Bit flips: the k-th chosen packet gets bit k % 8 of octet (k / 8) % size flipped, so every bit
@@ -317,20 +361,16 @@ std::vector<CaseDef> makeCases() {
                "all three heads report no valid attitude for 100 s (sun / Earth in the field of view)", w, w + 100.0,
                kHeadFlags, 1.0, 0,
                [w](const Recording& r) {
-                 Setup s;
-                 Boot b{r.telemetry, {}, nullptr};
-                 uint64_t n = 0;
-                 for (Packet& p : b.telemetry) {
-                   if (!isStar(p) || !within(r, p, w, w + 100.0)) continue;
-                   editStar(p, [&](StarSample& x) {
-                     x.status = headOf(p) == 1 ? star_status::kEarthInFov : star_status::kSunInFov;
-                   });
-                   ++n;
-                 }
-                 s.expected_accepted = b.telemetry.size() - n;
-                 s.expected_rejected["sensor_invalid"] = n;
-                 s.boots.push_back(std::move(b));
-                 return s;
+                 return editEach(
+                     r, [&](const Packet& p) { return isStar(p) && within(r, p, w, w + 100.0); },
+                     [](Packet& p) {
+                       const int head = headOf(p);
+                       editStar(p, [head](StarSample& x) {
+                         x.status = head == 1 ? star_status::kEarthInFov : star_status::kSunInFov;
+                       });
+                       return true;
+                     },
+                     "sensor_invalid");
                },
                [](const Recording& r, const Outcome& o, Expect& e) {
                  uint64_t none = 0;
@@ -343,7 +383,6 @@ std::vector<CaseDef> makeCases() {
   c.push_back({"duplicated_packets", "FLT-103 (CMP-003)",
                "every star-sensor and GPS packet of 60 s arrives twice", w, w + 60.0, 0, 0.0, 0,
                [w](const Recording& r) {
-                 Setup s;
                  Boot b;
                  uint64_t dups = 0;
                  for (const Packet& p : r.telemetry) {
@@ -353,10 +392,7 @@ std::vector<CaseDef> makeCases() {
                      ++dups;
                    }
                  }
-                 s.expected_accepted = r.telemetry.size();
-                 s.expected_rejected["out_of_order"] = dups;
-                 s.boots.push_back(std::move(b));
-                 return s;
+                 return oneBoot(std::move(b), r.telemetry.size(), "out_of_order", dups);
                },
                nullptr});
 
@@ -364,7 +400,6 @@ std::vector<CaseDef> makeCases() {
                "for 60 s every 2nd packet of each source arrives just after the next one of that source", w, w + 60.0,
                kHeadFlags | kGpsFlags, 1.0, 0,
                [w](const Recording& r) {
-                 Setup s;
                  Boot b{r.telemetry, {}, nullptr};
                  std::map<uint16_t, std::vector<size_t>> by_source;
                  for (size_t i = 0; i < b.telemetry.size(); ++i) {
@@ -381,10 +416,8 @@ std::vector<CaseDef> makeCases() {
                    }
                  }
                  sortByArrival(b.telemetry);
-                 s.expected_accepted = r.telemetry.size() - pairs;  // the older of each pair comes too late
-                 s.expected_rejected["out_of_order"] = pairs;
-                 s.boots.push_back(std::move(b));
-                 return s;
+                 // The older of each pair comes too late.
+                 return oneBoot(std::move(b), r.telemetry.size() - pairs, "out_of_order", pairs);
                },
                nullptr});
 
@@ -392,7 +425,6 @@ std::vector<CaseDef> makeCases() {
                "head C's packets of 30 s arrive 5 s late (then its bus drops 5 s and catches up)", w, w + 35.0,
                kHeadFlags, 1.0, 0,
                [w](const Recording& r) {
-                 Setup s;
                  Boot b;
                  uint64_t late = 0;
                  for (Packet p : r.telemetry) {
@@ -404,10 +436,8 @@ std::vector<CaseDef> makeCases() {
                    b.telemetry.push_back(p);
                  }
                  sortByArrival(b.telemetry);
-                 s.expected_accepted = b.telemetry.size() - late;
-                 s.expected_rejected["stale"] = late;
-                 s.boots.push_back(std::move(b));
-                 return s;
+                 const uint64_t accepted = b.telemetry.size() - late;
+                 return oneBoot(std::move(b), accepted, "stale", late);
                },
                nullptr});
 
@@ -426,33 +456,28 @@ std::vector<CaseDef> makeCases() {
                "NaN and +-Inf in quaternions (every 2nd star packet) and GPS states (every fix) for 10 s, valid CRC",
                w, w + 10.0, kHeadFlags | kGpsFlags, 1.0, 0,
                [w](const Recording& r) {
-                 Setup s;
-                 Boot b{r.telemetry, {}, nullptr};
-                 const double nan = std::nan(""), inf = HUGE_VAL;
                  uint64_t n = 0, star = 0;
-                 for (Packet& p : b.telemetry) {
-                   if (!within(r, p, w, w + 10.0)) continue;
-                   if (isStar(p) && star++ % 2 == 0) {
-                     const uint64_t k = n;
-                     editStar(p, [&](StarSample& x) {
-                       double* f[4] = {&x.q_j2000_from_sensor.w, &x.q_j2000_from_sensor.x, &x.q_j2000_from_sensor.y,
-                                       &x.q_j2000_from_sensor.z};
-                       *f[k % 4] = (k % 3 == 0) ? nan : (k % 3 == 1 ? inf : -inf);
-                     });
-                     ++n;
-                   } else if (isGps(p)) {
-                     const uint64_t k = n;
-                     editGps(p, [&](GpsFix& x) {
-                       if (k % 2 == 0) x.r_ecef_m[k % 3] = nan;
-                       else x.v_ecef_m_s[k % 3] = (k % 4 == 1) ? inf : -inf;
-                     });
-                     ++n;
-                   }
-                 }
-                 s.expected_accepted = b.telemetry.size() - n;
-                 s.expected_rejected["not_finite"] = n;
-                 s.boots.push_back(std::move(b));
-                 return s;
+                 return editEach(
+                     r,
+                     [&](const Packet& p) { return within(r, p, w, w + 10.0) && (isGps(p) || (isStar(p) && star++ % 2 == 0)); },
+                     [&n](Packet& p) {
+                       const double nan = std::nan(""), inf = HUGE_VAL;
+                       const uint64_t k = n++;
+                       if (isStar(p)) {
+                         editStar(p, [k, nan, inf](StarSample& x) {
+                           double* f[4] = {&x.q_j2000_from_sensor.w, &x.q_j2000_from_sensor.x,
+                                           &x.q_j2000_from_sensor.y, &x.q_j2000_from_sensor.z};
+                           *f[k % 4] = (k % 3 == 0) ? nan : (k % 3 == 1 ? inf : -inf);
+                         });
+                       } else {
+                         editGps(p, [k, nan, inf](GpsFix& x) {
+                           if (k % 2 == 0) x.r_ecef_m[k % 3] = nan;
+                           else x.v_ecef_m_s[k % 3] = (k % 4 == 1) ? inf : -inf;
+                         });
+                       }
+                       return true;
+                     },
+                     "not_finite");
                },
                nullptr});
 
@@ -461,23 +486,19 @@ std::vector<CaseDef> makeCases() {
                "packet for 10 s, valid CRC",
                w, w + 10.0, kHeadFlags, 1.0, 0,
                [w](const Recording& r) {
-                 Setup s;
-                 Boot b{r.telemetry, {}, nullptr};
-                 const double scale[4] = {1.001, 0.999, 0.0, 1.0 + 4e-7};
-                 uint64_t bad = 0, star = 0, k = 0;
-                 for (Packet& p : b.telemetry) {
-                   if (!isStar(p) || !within(r, p, w, w + 10.0) || star++ % 2 != 0) continue;
-                   const double f = scale[k++ % 4];
-                   editStar(p, [f](StarSample& x) {
-                     x.q_j2000_from_sensor.w *= f, x.q_j2000_from_sensor.x *= f;
-                     x.q_j2000_from_sensor.y *= f, x.q_j2000_from_sensor.z *= f;
-                   });
-                   bad += f != scale[3];
-                 }
-                 s.expected_accepted = b.telemetry.size() - bad;
-                 s.expected_rejected["non_unit_quaternion"] = bad;
-                 s.boots.push_back(std::move(b));
-                 return s;
+                 uint64_t star = 0, k = 0;
+                 return editEach(
+                     r, [&](const Packet& p) { return isStar(p) && within(r, p, w, w + 10.0) && star++ % 2 == 0; },
+                     [&k](Packet& p) {
+                       const double scale[4] = {1.001, 0.999, 0.0, 1.0 + 4e-7};
+                       const double f = scale[k++ % 4];
+                       editStar(p, [f](StarSample& x) {
+                         x.q_j2000_from_sensor.w *= f, x.q_j2000_from_sensor.x *= f;
+                         x.q_j2000_from_sensor.y *= f, x.q_j2000_from_sensor.z *= f;
+                       });
+                       return f != scale[3];  // the last one is inside the decoder's tolerance
+                     },
+                     "non_unit_quaternion");
                },
                nullptr});
 
@@ -498,61 +519,35 @@ std::vector<CaseDef> makeCases() {
   c.push_back({"gps_position_jump", "FLT-111 (CMP-013)",
                "the GPS position jumps 1000 km along track for 60 s (velocity unchanged; |r| stays inside the decoder's range)", w, w + 60.0, kGpsFlags, 1.5, 0,
                [w](const Recording& r) {
-                 Setup s;
-                 Boot b{r.telemetry, {}, nullptr};
-                 uint64_t n = 0;
-                 for (Packet& p : b.telemetry) {
-                   if (!isGps(p) || !within(r, p, w, w + 60.0)) continue;
-                   editGps(p, [](GpsFix& x) {
-                     const double v = std::sqrt(x.v_ecef_m_s[0] * x.v_ecef_m_s[0] + x.v_ecef_m_s[1] * x.v_ecef_m_s[1] +
-                                                x.v_ecef_m_s[2] * x.v_ecef_m_s[2]);
-                     for (int i = 0; i < 3; ++i) x.r_ecef_m[i] += kGpsJumpM * x.v_ecef_m_s[i] / v;
-                   });
-                   ++n;
-                 }
                  // Each jumped fix disagrees with the last good one (599 s), at most 60 s old (CMP-013).
-                 s.expected_accepted = b.telemetry.size() - n;
-                 s.expected_rejected["out_of_range"] = n;
-                 s.boots.push_back(std::move(b));
-                 return s;
+                 return editEach(
+                     r, [&](const Packet& p) { return isGps(p) && within(r, p, w, w + 60.0); },
+                     [](Packet& p) {
+                       editGps(p, [](GpsFix& x) {
+                         const double v = std::sqrt(x.v_ecef_m_s[0] * x.v_ecef_m_s[0] + x.v_ecef_m_s[1] * x.v_ecef_m_s[1] +
+                                                    x.v_ecef_m_s[2] * x.v_ecef_m_s[2]);
+                         for (int i = 0; i < 3; ++i) x.r_ecef_m[i] += kGpsJumpM * x.v_ecef_m_s[i] / v;
+                       });
+                       return true;
+                     },
+                     "out_of_range");
                },
                nullptr});
 
   c.push_back({"time_jump_forward", "FLT-112 (CMP-003, CMP-012)",
                "head B's time tags jump 30 s ahead for 60 s, then are right again", w, w + 60.0, kHeadFlags, 1.0, 0,
-               [w](const Recording& r) {
-                 Setup s;
-                 Boot b{r.telemetry, {}, nullptr};
-                 uint64_t n = 0;
-                 for (Packet& p : b.telemetry) {
-                   if (!isStar(p) || headOf(p) != 1 || !within(r, p, w, w + 60.0)) continue;
-                   editStar(p, [](StarSample& x) { x.t_s += 30.0; });
-                   ++n;
-                 }
-                 s.expected_accepted = b.telemetry.size() - n;
-                 s.expected_rejected["out_of_range"] = n;  // more than max_future_s ahead of the epoch
-                 s.boots.push_back(std::move(b));
-                 return s;
-               },
-               nullptr});
+               // more than max_future_s ahead of the epoch
+               [w](const Recording& r) { return shiftHeadB(r, w, w + 60.0, 30.0, "out_of_range"); }, nullptr});
 
   c.push_back({"time_jump_back", "FLT-113 (CMP-003)",
                "head B's time tags jump 30 s back for 60 s, then are right again", w, w + 60.0, kHeadFlags, 1.0, 0,
                [w](const Recording& r) {
-                 Setup s;
-                 Boot b{r.telemetry, {}, nullptr};
-                 uint64_t n = 0;
-                 for (Packet& p : b.telemetry) {
-                   if (!isStar(p) || headOf(p) != 1 || !within(r, p, w, w + 60.0)) continue;
-                   editStar(p, [](StarSample& x) { x.t_s -= 30.0; });
-                   ++n;
-                 }
                  // Not after the head's newest sample (599.931 s): out of order while the jumped tag
                  // is below it (t < 629.931 s), then older than the epoch - max_sample_age_s: stale.
-                 s.expected_accepted = b.telemetry.size() - n;
+                 Setup s = shiftHeadB(r, w, w + 60.0, -30.0, "out_of_order");
+                 const uint64_t n = s.expected_rejected["out_of_order"];
                  s.expected_rejected["out_of_order"] = n / 2;
                  s.expected_rejected["stale"] = n - n / 2;
-                 s.boots.push_back(std::move(b));
                  return s;
                },
                nullptr});
@@ -560,18 +555,14 @@ std::vector<CaseDef> makeCases() {
   c.push_back({"corrupt_crc_packets", "FLT-114 (COD-009, CMP-003)",
                "every 4th star-sensor and GPS packet of 20 s has a wrong CRC-16", w, w + 20.0, kHeadFlags | kGpsFlags, 1.0, 0,
                [w](const Recording& r) {
-                 Setup s;
-                 Boot b{r.telemetry, {}, nullptr};
-                 uint64_t n = 0, seen = 0;
-                 for (Packet& p : b.telemetry) {
-                   if (!within(r, p, w, w + 20.0) || seen++ % 4 != 0) continue;
-                   p = withCorruptCrc(p);
-                   ++n;
-                 }
-                 s.expected_accepted = b.telemetry.size() - n;
-                 s.expected_rejected["bad_crc"] = n;
-                 s.boots.push_back(std::move(b));
-                 return s;
+                 uint64_t seen = 0;
+                 return editEach(
+                     r, [&](const Packet& p) { return within(r, p, w, w + 20.0) && seen++ % 4 == 0; },
+                     [](Packet& p) {
+                       p = withCorruptCrc(p);
+                       return true;
+                     },
+                     "bad_crc");
                },
                nullptr});
 
@@ -580,21 +571,15 @@ std::vector<CaseDef> makeCases() {
                "only the first half of the LOAD segments arrives; VALIDATE and ACTIVATE are sent anyway",
                kUplinkStart, kActivateAt, 0, 0.0, 0,
                [](const Recording& r) {
-                 Setup s;
-                 std::vector<Packet> all = uplinkCommands(r, kUplinkStart, kActivateAt);
+                 const std::vector<Packet> all = uplinkCommands(r, kUplinkStart, kActivateAt);
                  std::vector<Packet> cmds;
-                 const size_t loads = static_cast<size_t>(std::count_if(all.begin(), all.end(), isLoad));
                  for (size_t i = 0; i < all.size(); ++i) {
-                   if (!isLoad(all[i]) || i < loads / 2) cmds.push_back(all[i]);
+                   if (!isLoad(all[i]) || i < loadCount(all) / 2) cmds.push_back(all[i]);
                  }
-                 retime(r, cmds, kUplinkStart, 1.0);
-                 s.boots.push_back(Boot{r.telemetry, cmds, nullptr});
-                 s.expected_accepted = r.telemetry.size();
-                 return s;
+                 return withCommands(r, cmds);
                },
                [](const Recording& r, const Outcome& o, Expect& e) {
-                 const std::vector<Packet> all = uplinkCommands(r, kUplinkStart, kActivateAt);
-                 const uint64_t loads = static_cast<uint64_t>(std::count_if(all.begin(), all.end(), isLoad));
+                 const uint64_t loads = loadCount(uplinkCommands(r, kUplinkStart, kActivateAt));
                  expectMap(e, "acks", {{"accepted", loads / 2}, {"incomplete", 2}}, o.acks);
                  expectMap(e, "events", {{"store_restored", 1}}, o.events);
                  expectSwitches(e, r, o, {1}, 1, -1.0);
@@ -604,14 +589,10 @@ std::vector<CaseDef> makeCases() {
                "the LOAD segments arrive in reverse order, then VALIDATE and ACTIVATE at 1100 s", kUplinkStart,
                kActivateAt, 0, 0.0, 0,
                [](const Recording& r) {
-                 Setup s;
                  std::vector<Packet> cmds = uplinkCommands(r, kUplinkStart, kActivateAt);
                  const auto loads_end = std::stable_partition(cmds.begin(), cmds.end(), isLoad);
                  std::reverse(cmds.begin(), loads_end);
-                 retime(r, cmds, kUplinkStart, 1.0);
-                 s.boots.push_back(Boot{r.telemetry, cmds, nullptr});
-                 s.expected_accepted = r.telemetry.size();
-                 return s;
+                 return withCommands(r, cmds);
                },
                [](const Recording& r, const Outcome& o, Expect& e) {
                  const uint64_t n = uplinkCommands(r, kUplinkStart, kActivateAt).size();
@@ -624,21 +605,16 @@ std::vector<CaseDef> makeCases() {
                "every LOAD segment is sent twice (a retransmission), then VALIDATE and ACTIVATE at 1100 s",
                kUplinkStart, kActivateAt, 0, 0.0, 0,
                [](const Recording& r) {
-                 Setup s;
                  std::vector<Packet> cmds;
                  for (const Packet& p : uplinkCommands(r, kUplinkStart, kActivateAt)) {
                    cmds.push_back(p);
                    if (isLoad(p)) cmds.push_back(p);
                  }
-                 retime(r, cmds, kUplinkStart, 1.0);
-                 s.boots.push_back(Boot{r.telemetry, cmds, nullptr});
-                 s.expected_accepted = r.telemetry.size();
-                 return s;
+                 return withCommands(r, cmds);
                },
                [](const Recording& r, const Outcome& o, Expect& e) {
                  const std::vector<Packet> all = uplinkCommands(r, kUplinkStart, kActivateAt);
-                 const uint64_t loads = static_cast<uint64_t>(std::count_if(all.begin(), all.end(), isLoad));
-                 expectMap(e, "acks", {{"accepted", all.size() + loads}}, o.acks);
+                 expectMap(e, "acks", {{"accepted", all.size() + loadCount(all)}}, o.acks);
                  expectMap(e, "events", {{"store_restored", 1}, {"loaded", 1}, {"validated_ok", 1}, {"activated", 1}}, o.events);
                  expectSwitches(e, r, o, {1, 2}, 2, kActivateAt);
                }});
@@ -686,7 +662,7 @@ std::vector<CaseDef> makeCases() {
                [](const Recording& r) {
                  Setup s;
                  const std::vector<Packet> all = uplinkCommands(r, kUplinkStart, kActivateAt);
-                 const size_t loads = static_cast<size_t>(std::count_if(all.begin(), all.end(), isLoad));
+                 const uint64_t loads = loadCount(all);
                  if (loads != 8) throw std::runtime_error("restart_mid_upload: expected 8 LOAD segments");
                  const double restart = kUplinkStart + 4.5;  // after the 4th LOAD (released at +3 s)
                  std::vector<Packet> first(all.begin(), all.begin() + 4), rest(all.begin() + 4, all.end());

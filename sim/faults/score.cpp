@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "codec/space_packet.hpp"
+#include "core/replay.hpp"
 #include "faults/campaign.hpp"
 #include "math/rotation.hpp"
 
@@ -12,12 +13,6 @@ namespace lfe::sim::faults {
 namespace {
 
 constexpr double kArcsecPerRad = 648000.0 / M_PI;
-
-const char* const kFlagNames[16] = {"attitude_valid", "internal_corrected", "external_corrected",
-                                    "extrapolated", "degraded", "single_head", "no_table",
-                                    "table_out_of_window", "mode_uncalibrated", "phase_unavailable",
-                                    "phase_propagated", "external_out_of_coverage", "iba_alarm",
-                                    "bit13", "bit14", "bit15"};
 
 int64_t epochKey(double t_s, double period_s) { return std::llround(t_s / period_s); }
 
@@ -32,7 +27,7 @@ bool valid(const CycleOutput& o) { return (o.flags & out_flags::kAttitudeValid) 
 std::vector<std::string> flagNames(uint16_t mask) {
   std::vector<std::string> names;
   for (int b = 0; b < 16; ++b) {
-    if ((mask >> b) & 1u) names.emplace_back(kFlagNames[b]);
+    if ((mask >> b) & 1u) names.emplace_back(flagName(b));
   }
   return names;
 }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "faults/campaign.hpp"
+#include "math/rotation.hpp"
 
 // CppUTest last: its leak-detection macros redefine new for what follows.
 #include <CppUTest/TestHarness.h>
@@ -35,13 +36,8 @@ std::vector<lfe::CycleOutput> nominal() {
 
 // Turns the output by `arcsec` about x and sets extra flags.
 void offset(lfe::CycleOutput& o, double arcsec, uint16_t flags) {
-  const double h = 0.5 * arcsec * kRadPerArcsec;
-  const lfe::WireQuat q = o.q_j2000_from_cam;
-  const lfe::WireQuat r{std::cos(h), std::sin(h), 0.0, 0.0};
-  o.q_j2000_from_cam = lfe::WireQuat{q.w * r.w - q.x * r.x - q.y * r.y - q.z * r.z,
-                                     q.w * r.x + q.x * r.w + q.y * r.z - q.z * r.y,
-                                     q.w * r.y - q.x * r.z + q.y * r.w + q.z * r.x,
-                                     q.w * r.z + q.x * r.y - q.y * r.x + q.z * r.w};
+  const lfe::Quat r(Eigen::AngleAxisd(arcsec * kRadPerArcsec, lfe::Vec3::UnitX()));
+  o.q_j2000_from_cam = lfe::math::toWire(lfe::math::toEigen(o.q_j2000_from_cam) * r);
   o.flags = static_cast<uint16_t>(o.flags | flags);
 }
 
