@@ -114,6 +114,8 @@ class UplinkTapSink final : public hal::TelemetrySink {
 
 }  // namespace
 
+const char* flagName(int bit) { return bit >= 0 && bit < 16 ? kFlagNames[bit] : "unknown"; }
+
 std::string csvHeader(bool hex) {
   const char* u = hex ? "rad" : "arcsec";
   std::string h = "t_gps_s,qw,qx,qy,qz,mode,flags,table_id,phase_rad,extrapolated_mask,iba_valid_mask";
@@ -236,6 +238,7 @@ ReplaySummary runReplay(const ReplayOptions& opt) {
     ++sum.cycles;
     for (unsigned f = o.flags; f != 0u; f &= f - 1u) ++sum.flag_counts[__builtin_ctz(f)];  // set bits
     if (csv) rows.row(o, opt.hex);
+    if (opt.on_cycle) opt.on_cycle(o);
   };
   while (!stream.exhausted()) {
     double t_next = 0.0;

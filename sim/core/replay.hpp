@@ -27,6 +27,9 @@ struct ReplayOptions {
   Mission mission = defaultMission();
   // Called every ~1% of the file with the fraction read (progress on long replays).
   std::function<void(double)> progress;
+  // Called with every cycle's output, in cycle order (tools that score the outputs in memory,
+  // e.g. the fault campaign, instead of reading the CSV back).
+  std::function<void(const CycleOutput&)> on_cycle;
 };
 
 struct ReplaySummary {
@@ -63,6 +66,9 @@ std::string formatSummary(const ReplaySummary& s);
 // reason; bytes framed + skipped = read), without a final newline: shared with the ground tools.
 std::string formatPacketAccounting(const CompensatorCounters& counters, uint64_t received,
                                   const hal::host::StreamStats& stream);
+
+// Stable snake_case name of output flag bit 0..15 ("attitude_valid", "degraded", ...; docs/icd/tm-packets.md).
+const char* flagName(int bit);
 
 // The CSV header and one row (shared by the tool and the golden test).
 std::string csvHeader(bool hex);
