@@ -132,9 +132,10 @@ LFE_HOT_INLINE bool pairAttitude(const Vec3& b1_j2000, const Vec3& b2_j2000,
   return true;
 }
 
-// Average of n unit quaternions that represent nearly the same rotation (sign-aligned sum,
-// normalised): the fusion of corrected pair attitudes. Second-order accurate in their spread.
-inline Quat fuseAttitudes(const Quat* q, int n) {
+// Sign-aligned sum of n quaternions that represent nearly the same rotation (each term's sign
+// chosen by its dot product with the first), not normalised: the fused attitude up to its norm, for
+// a caller that applies further rotations and normalises once at the end (ATT-007).
+LFE_HOT_INLINE Quat alignedSum(const Quat* q, int n) {
   if (n <= 0) {
     return Quat::Identity();
   }
@@ -145,6 +146,14 @@ inline Quat fuseAttitudes(const Quat* q, int n) {
     const double sign = dot < 0.0 ? -1.0 : 1.0;
     w += sign * q[i].w(), x += sign * q[i].x(), y += sign * q[i].y(), z += sign * q[i].z();
   }
+  return Quat(w, x, y, z);
+}
+
+// Average of n unit quaternions that represent nearly the same rotation (sign-aligned sum,
+// normalised): the fusion of corrected pair attitudes. Second-order accurate in their spread.
+inline Quat fuseAttitudes(const Quat* q, int n) {
+  const Quat s = alignedSum(q, n);
+  const double w = s.w(), x = s.x(), y = s.y(), z = s.z();
   const double inv = 1.0 / std::sqrt(w * w + x * x + y * y + z * z);
   return Quat(w * inv, x * inv, y * inv, z * inv);
 }

@@ -16,18 +16,34 @@ constexpr double kNoLimit_s = 1e300;  // time-tag limits before the first epoch
 
 inline bool bit(unsigned mask, int i) { return ((mask >> i) & 1u) != 0u; }
 
-// Normalised linear interpolation (and, for alpha > 1, extrapolation) between unit quaternions.
-// Over one sample interval the rotation is ~1e-4 rad, where this equals slerp to ~1e-13 rad.
-// Written out on scalars (it runs for every head of every cycle); normalised by one square root
-// and one division.
-inline Quat nlerp(const WireQuat& q0, const WireQuat& q1, double alpha) {
-  const double dot = q0.w * q1.w + q0.x * q1.x + q0.y * q1.y + q0.z * q1.z;
+// Linear interpolation (and, for alpha > 1, extrapolation) between unit quaternions, sign-aligned,
+// NOT normalised: normalised, it is nlerp, which over one sample interval (~1e-4 rad) equals slerp
+// to ~1e-13 rad. Its norm is 1 - O(angle^2): the boresight takes it as it is (boresightOfScaled
+// divides by |q|^2), and the single-head path normalises it (normalise below).
+// On the two lanes (w, x), (y, z) of GCC vectors (lane-wise IEEE, as fsw/model): each component is
+// a0 q0 + a1 q1 as in scalar code; the dot product, used for its sign only, is summed as
+// (w w + y y) + (x x + z z).
+typedef double Lanes2 __attribute__((vector_size(16)));
+__attribute__((always_inline)) inline Lanes2 load2(const double* p) {
+  Lanes2 v;
+  __builtin_memcpy(&v, p, sizeof v);  // unaligned load of p[0], p[1]
+  return v;
+}
+LFE_HOT_INLINE Quat lerp(const WireQuat& q0, const WireQuat& q1, double alpha) {
+  const Lanes2 a01 = load2(&q0.w), a23 = load2(&q0.y);
+  const Lanes2 b01 = load2(&q1.w), b23 = load2(&q1.y);
+  const Lanes2 m = a01 * b01 + a23 * b23;
+  const double dot = m[0] + m[1];
   const double a0 = 1.0 - alpha;
   const double a1 = dot < 0.0 ? -alpha : alpha;
-  const double w = a0 * q0.w + a1 * q1.w;
-  const double x = a0 * q0.x + a1 * q1.x;
-  const double y = a0 * q0.y + a1 * q1.y;
-  const double z = a0 * q0.z + a1 * q1.z;
+  const Lanes2 f0 = {a0, a0}, f1 = {a1, a1};
+  const Lanes2 r01 = f0 * a01 + f1 * b01, r23 = f0 * a23 + f1 * b23;
+  return Quat(r01[0], r01[1], r23[0], r23[1]);
+}
+
+// q / |q| by one square root and one division.
+inline Quat normalise(const Quat& q) {
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
   const double inv = 1.0 / std::sqrt(w * w + x * x + y * y + z * z);
   return Quat(w * inv, x * inv, y * inv, z * inv);
 }
@@ -177,7 +193,7 @@ Reject Compensator::ingestStar(const StarSample& sample) {
     ++counters_.rejected[h][static_cast<unsigned>(reason)];
     return reason;
   }
-  // Stored as received: alignment normalises what it hands on (nlerp or an exact hit).
+  // Stored as received (alignment hands on an unnormalised interpolation or the sample itself).
   unsigned k;  // the slot the sample goes to
   if (hist.n == static_cast<unsigned>(kHistory)) {
     k = hist.first;  // overwrite the oldest
@@ -186,9 +202,9 @@ Reject Compensator::ingestStar(const StarSample& sample) {
     k = (hist.first + hist.n) & (kHistory - 1u);
     ++hist.n;
   }
-  Sample* const slot = &hist.slot[k];
-  slot[0].t_s = slot[kHistory].t_s = sample.t_s;
-  slot[0].q_j2000_from_sensor = slot[kHistory].q_j2000_from_sensor = sample.q_j2000_from_sensor;
+  const Sample in{sample.t_s, sample.q_j2000_from_sensor};  // formed once, stored twice
+  hist.slot[k] = in;
+  hist.slot[k + kHistory] = in;
   hist.newest_t_s = sample.t_s;
   ++counters_.accepted[h];
   return Reject::None;
@@ -233,7 +249,7 @@ LFE_HOT_INLINE bool Compensator::alignHead(int head, double t_s, Quat& q_out,
   unsigned i0, i1;  // the two samples to blend
   if (i < n) {
     if (s[i].t_s == t_s) {
-      q_out = math::toEigen(s[i].q_j2000_from_sensor).normalized();
+      q_out = math::toEigen(s[i].q_j2000_from_sensor);  // as received (| |q| - 1 | <= 1e-6)
       return true;
     }
     if (i == 0u) {
@@ -256,7 +272,7 @@ LFE_HOT_INLINE bool Compensator::alignHead(int head, double t_s, Quat& q_out,
     extrapolated = false;
     return false;
   }
-  q_out = nlerp(s[i0].q_j2000_from_sensor, s[i1].q_j2000_from_sensor, (t_s - s[i0].t_s) / gap);
+  q_out = lerp(s[i0].q_j2000_from_sensor, s[i1].q_j2000_from_sensor, (t_s - s[i0].t_s) / gap);
   return true;
 }
 
@@ -314,7 +330,7 @@ void Compensator::step(double t_s, CycleOutput& out) {
   out.t_s = t_s;
   uint16_t flags = 0;
 
-  // 1. Align every head to the epoch.
+  // 1. Align every head to the epoch (not normalised: the boresight divides by |q|^2).
   Quat q_sensor[kHeadCount];
   // Only the aligned heads' entries (mask) are read; zeroed so that flow analysis sees them set.
   Vec3 bore_j2000[kHeadCount] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
@@ -323,7 +339,7 @@ void Compensator::step(double t_s, CycleOutput& out) {
   for (int h = 0; h < kHeadCount; ++h) {
     bool extrapolated = false;
     if (configured_ && alignHead(h, t_s, q_sensor[h], extrapolated)) {
-      bore_j2000[h] = math::boresightOf(q_sensor[h]);
+      bore_j2000[h] = math::boresightOfScaled(q_sensor[h]);
       mask |= 1u << h;
       if (extrapolated) {
         out.extrapolated_mask = static_cast<uint8_t>(out.extrapolated_mask | (1u << h));
@@ -421,23 +437,36 @@ void Compensator::step(double t_s, CycleOutput& out) {
   // 6. Internal datum: this mode's datum onto the reference datum.
   Quat q_j2000_from_ref = Quat::Identity();
   if (used_heads == 3) {
-    Quat corrected[kPairCount];
     double applied[3] = {0.0, 0.0, 0.0};  // sum of the pair corrections (the reference's is 0)
+    // The fused attitude up to its norm: the sign-aligned sum of the corrected pair attitudes
+    // (attitude.hpp alignedSum, the same terms in the same order, accumulated as they are formed
+    // so that none goes through an array); the rotations below are unit and the output is
+    // normalised once at the end.
+    Quat first = Quat::Identity();
+    double sw = 0.0, sx = 0.0, sy = 0.0, sz = 0.0;
     int n = 0;
     LFE_UNROLL(3)
     for (int p = 0; p < kPairCount; ++p) {
       if (!bit(pair_mask, p)) {
         continue;
       }
-      corrected[n] = pair[p].q_j2000_from_pair;
+      Quat c = pair[p].q_j2000_from_pair;
       if (pair_idx[p] >= 0) {
         const double* a = sets.angles_rad[pair_idx[p]];
-        corrected[n] = math::applyDatumCorrection(corrected[n], a);
+        c = math::applyDatumCorrection(c, a);
         applied[0] += a[0], applied[1] += a[1], applied[2] += a[2];
+      }
+      if (n == 0) {
+        first = c;
+        sw = c.w(), sx = c.x(), sy = c.y(), sz = c.z();
+      } else {
+        const double dot = first.w() * c.w() + first.x() * c.x() + first.y() * c.y() + first.z() * c.z();
+        const double sign = dot < 0.0 ? -1.0 : 1.0;
+        sw += sign * c.w(), sx += sign * c.x(), sy += sign * c.y(), sz += sign * c.z();
       }
       ++n;
     }
-    q_j2000_from_ref = fuseAttitudes(corrected, n);
+    q_j2000_from_ref = Quat(sw, sx, sy, sz);
     // Diagnostics: the fused attitude moved by the mean of the pair corrections (first order).
     const double inv_n = 1.0 / static_cast<double>(n);
     out.internal_correction_rad[0] = applied[0] * inv_n;
@@ -447,7 +476,7 @@ void Compensator::step(double t_s, CycleOutput& out) {
     q_j2000_from_ref = pair[pairOf(used)].q_j2000_from_pair;
   } else if (used_heads == 1) {
     const int h = headOf(used);
-    q_j2000_from_ref = singleHeadAttitude(q_sensor[h], q_body_from_sensor_[h]);
+    q_j2000_from_ref = singleHeadAttitude(normalise(q_sensor[h]), q_body_from_sensor_[h]);
   }
   if (mode_idx >= 0) {
     const double* a = sets.angles_rad[mode_idx];

@@ -23,40 +23,65 @@ namespace lfe::math {
 inline Quat toEigen(const WireQuat& q) { return Quat(q.w, q.x, q.y, q.z); }
 inline WireQuat toWire(const Quat& q) { return WireQuat{q.w(), q.x(), q.y(), q.z()}; }
 
-// q_target_from_source for datum angles [yaw, roll, pitch] in rad. A valid table bounds every
-// angle to 1 degree (table.hpp kMaxAxisSumArcsec), so the half-angles stay below 0.0088 rad, inside
-// the sinCosSmall kernel's range; the half-angle sines and cosines are then evaluated with that
-// kernel's polynomials, yaw and roll as the two lanes of a GCC vector (lane-wise IEEE: SSE2 on
-// x86-64, the same scalar operations in the same order elsewhere) and pitch as a scalar. Larger
-// angles take the scalar path (sinCosSmall, which falls back to sinCos). Bit-identical to
-// sinCosSmall but for the sign of a zero (ROT-007). Inline: up to four run every cycle.
+// Datum angles up to this magnitude [rad] take datumRotation's short series (ROT-008): the
+// models' corrections are tens of arcseconds (the seed's largest, 40" = 1.9e-4 rad), so every
+// angle of a flight table lies far inside it; a larger angle takes the general path.
+constexpr double kTinyDatumAngle_rad = 1.0e-3;
+
+// q_target_from_source for datum angles [yaw, roll, pitch] in rad. Three paths, by magnitude:
+// - all |angles| <= kTinyDatumAngle_rad (the per-cycle case): the half-angle sines and cosines
+//   from the full angle a by the short series sin(a/2) = a (1/2 - a^2/48) and
+//   cos(a/2) = 1 + a^2 (-1/8 + a^2/384); the first omitted terms, a^5/3840 and a^6/46080, are
+//   below 2.7e-19 and 2.2e-23 at 1e-3 rad (ROT-008; docs/design/math.md);
+// - all half-angles within kSmallAngleMax_rad (a valid table bounds every angle to 1 degree,
+//   table.hpp kMaxAxisSumArcsec, so its half-angles stay below 0.0088 rad): sinCosSmall's
+//   polynomials, bit-identical to sinCosSmall but for the sign of a zero (ROT-007);
+// - otherwise sinCosSmall of each half-angle (which falls back to sinCos): any angle.
+// Yaw and roll are the two lanes of a GCC vector (lane-wise IEEE: SSE2 on x86-64, the same scalar
+// operations in the same order elsewhere), pitch a scalar. Inline: up to four run every cycle.
 typedef double Lanes2 __attribute__((vector_size(16)));
 
 LFE_HOT_INLINE Quat datumRotation(const double angles_rad[3]) {
-  const double hz = 0.5 * angles_rad[0], hx = 0.5 * angles_rad[1], hy = 0.5 * angles_rad[2];
+  const double yaw = angles_rad[0], roll = angles_rad[1], pitch = angles_rad[2];
   double sz, cz, sx, cx, sy, cy;  // half-angle sines and cosines: yaw (z), roll (x), pitch (y)
-  if (std::fabs(hz) <= kSmallAngleMax_rad && std::fabs(hx) <= kSmallAngleMax_rad &&
-      std::fabs(hy) <= kSmallAngleMax_rad) {
-    // sinCosSmall's polynomials: yaw and roll as the two lanes of a vector, pitch as a scalar.
-    // The coefficients as vector constants (one 16-byte load or memory operand each, instead of
-    // a scalar load and a broadcast per use); the same values, so the same bits.
-    static constexpr Lanes2 kS3 = {-1.0 / 5040.0, -1.0 / 5040.0}, kS2 = {1.0 / 120.0, 1.0 / 120.0},
-                            kS1 = {-1.0 / 6.0, -1.0 / 6.0};
-    static constexpr Lanes2 kC4 = {1.0 / 40320.0, 1.0 / 40320.0}, kC3 = {-1.0 / 720.0, -1.0 / 720.0},
-                            kC2 = {1.0 / 24.0, 1.0 / 24.0}, kC1 = {-0.5, -0.5}, kC0 = {1.0, 1.0};
-    const Lanes2 x = {hz, hx};
-    const Lanes2 z = x * x;
-    const Lanes2 s = x + x * (z * (kS1 + z * (kS2 + z * kS3)));
-    const Lanes2 c = kC0 + z * (kC1 + z * (kC2 + z * (kC3 + z * kC4)));
-    const double zy = hy * hy;
-    sy = hy + hy * (zy * (-1.0 / 6.0 + zy * (1.0 / 120.0 + zy * (-1.0 / 5040.0))));
-    cy = 1.0 + zy * (-0.5 + zy * (1.0 / 24.0 + zy * (-1.0 / 720.0 + zy * (1.0 / 40320.0))));
+  if (std::fabs(yaw) <= kTinyDatumAngle_rad && std::fabs(roll) <= kTinyDatumAngle_rad &&
+      std::fabs(pitch) <= kTinyDatumAngle_rad) {
+    static constexpr Lanes2 kS0 = {0.5, 0.5}, kS1 = {-1.0 / 48.0, -1.0 / 48.0};
+    static constexpr Lanes2 kC0 = {1.0, 1.0}, kC1 = {-0.125, -0.125}, kC2 = {1.0 / 384.0, 1.0 / 384.0};
+    const Lanes2 a = {yaw, roll};
+    const Lanes2 z = a * a;
+    const Lanes2 s = a * (kS0 + z * kS1);
+    const Lanes2 c = kC0 + z * (kC1 + z * kC2);
+    const double zy = pitch * pitch;
+    sy = pitch * (0.5 + zy * (-1.0 / 48.0));
+    cy = 1.0 + zy * (-0.125 + zy * (1.0 / 384.0));
     sz = s[0], sx = s[1];
     cz = c[0], cx = c[1];
   } else {
-    sinCosSmall(hz, sz, cz);
-    sinCosSmall(hx, sx, cx);
-    sinCosSmall(hy, sy, cy);
+    const double hz = 0.5 * yaw, hx = 0.5 * roll, hy = 0.5 * pitch;
+    if (std::fabs(hz) <= kSmallAngleMax_rad && std::fabs(hx) <= kSmallAngleMax_rad &&
+        std::fabs(hy) <= kSmallAngleMax_rad) {
+      // sinCosSmall's polynomials. The coefficients as vector constants (one 16-byte load or
+      // memory operand each, instead of a scalar load and a broadcast per use); the same values,
+      // so the same bits.
+      static constexpr Lanes2 kS3 = {-1.0 / 5040.0, -1.0 / 5040.0}, kS2 = {1.0 / 120.0, 1.0 / 120.0},
+                              kS1 = {-1.0 / 6.0, -1.0 / 6.0};
+      static constexpr Lanes2 kC4 = {1.0 / 40320.0, 1.0 / 40320.0}, kC3 = {-1.0 / 720.0, -1.0 / 720.0},
+                              kC2 = {1.0 / 24.0, 1.0 / 24.0}, kC1 = {-0.5, -0.5}, kC0 = {1.0, 1.0};
+      const Lanes2 x = {hz, hx};
+      const Lanes2 z = x * x;
+      const Lanes2 s = x + x * (z * (kS1 + z * (kS2 + z * kS3)));
+      const Lanes2 c = kC0 + z * (kC1 + z * (kC2 + z * (kC3 + z * kC4)));
+      const double zy = hy * hy;
+      sy = hy + hy * (zy * (-1.0 / 6.0 + zy * (1.0 / 120.0 + zy * (-1.0 / 5040.0))));
+      cy = 1.0 + zy * (-0.5 + zy * (1.0 / 24.0 + zy * (-1.0 / 720.0 + zy * (1.0 / 40320.0))));
+      sz = s[0], sx = s[1];
+      cz = c[0], cx = c[1];
+    } else {
+      sinCosSmall(hz, sz, cz);
+      sinCosSmall(hx, sx, cx);
+      sinCosSmall(hy, sy, cy);
+    }
   }
   // p = qz(yaw) * qx(roll), written out (each factor has two non-zero components).
   const double pw = cz * cx, px = cz * sx, py = sz * sx, pz = cx * sz;
@@ -91,6 +116,17 @@ LFE_HOT_INLINE Quat applyDatumCorrection(const Quat& q_j2000_from_source,
 inline Vec3 boresightOf(const Quat& q) {
   const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
   return Vec3(2.0 * (x * z + w * y), 2.0 * (y * z - w * x), 1.0 - 2.0 * (x * x + y * y));
+}
+
+// The same boresight for any non-zero q, unit or not: the third column of R(q / |q|), i.e. of
+// R(q) / |q|^2, from the homogeneous form ((2 (xz + wy), 2 (yz - wx), w^2 - x^2 - y^2 + z^2) / |q|^2),
+// so that an interpolated quaternion needs no normalisation (no square root) before it (ROT-009).
+inline Vec3 boresightOfScaled(const Quat& q) {
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  const double wz2 = w * w + z * z, xy2 = x * x + y * y;
+  const double inv = 1.0 / (wz2 + xy2);
+  const double inv2 = 2.0 * inv;
+  return Vec3((x * z + w * y) * inv2, (y * z - w * x) * inv2, (wz2 - xy2) * inv);
 }
 
 // Rotation angle [rad] between two unit quaternions (0..pi), via atan2 (no acos: accurate at 0).

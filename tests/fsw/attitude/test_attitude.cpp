@@ -109,3 +109,32 @@ TEST(Attitude, Fusion) {
   Quat one[1] = {base};
   CHECK(lfe::fuseAttitudes(one, 1).angularDistance(base) < 1e-16);
 }
+
+// ATT-007: alignedSum is the sign-aligned sum that fuseAttitudes normalises, term by term.
+TEST(Attitude, AlignedSum) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> n(0, 1e-5);
+  for (int i = 0; i < 1000; ++i) {
+    const Quat base = randomQuat(rng);
+    Quat q[3];
+    for (int k = 0; k < 3; ++k) {
+      q[k] = base * aa(std::fabs(n(rng)) + 1e-9, Vec3(n(rng), n(rng), 1.0));
+      if ((i >> k) & 1) q[k].coeffs() = -q[k].coeffs();
+    }
+    const Quat s = lfe::alignedSum(q, 3);
+    double want[4] = {q[0].w(), q[0].x(), q[0].y(), q[0].z()};
+    for (int k = 1; k < 3; ++k) {
+      const double sign = q[0].coeffs().dot(q[k].coeffs()) < 0.0 ? -1.0 : 1.0;
+      want[0] += sign * q[k].w(), want[1] += sign * q[k].x(), want[2] += sign * q[k].y(), want[3] += sign * q[k].z();
+    }
+    DOUBLES_EQUAL(want[0], s.w(), 0.0);
+    DOUBLES_EQUAL(want[1], s.x(), 0.0);
+    DOUBLES_EQUAL(want[2], s.y(), 0.0);
+    DOUBLES_EQUAL(want[3], s.z(), 0.0);
+    const Quat f = lfe::fuseAttitudes(q, 3);
+    const double inv = 1.0 / std::sqrt(s.w() * s.w() + s.x() * s.x() + s.y() * s.y() + s.z() * s.z());
+    DOUBLES_EQUAL(s.w() * inv, f.w(), 0.0);
+    DOUBLES_EQUAL(s.z() * inv, f.z(), 0.0);
+  }
+  CHECK(lfe::alignedSum(nullptr, 0).w() == 1.0);
+}

@@ -1,6 +1,8 @@
 // Rotation helpers (docs/design/math.md, ROT-xxx). Expected values come from hand calculation or
 // from Eigen's AngleAxis with host libm, an implementation independent of ours.
+#include <cfloat>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <random>
 
@@ -116,6 +118,14 @@ TEST(Rotation, DatumRotationMatchesSinCosSmall) {
   for (int i = 0; i < 200000; ++i) {
     double a[3] = {d(rng), d(rng), d(rng)};
     if (i % 7 == 0) a[i % 3] = 0.0;
+    if (i % 1000 == 1) {  // just outside the short series' range in one angle (ROT-008): this path
+      a[0] = std::nextafter(lfe::math::kTinyDatumAngle_rad, 1.0) * (i % 2000 == 1 ? -1.0 : 1.0);
+      a[1] *= 0.01, a[2] *= 0.01;
+    }
+    if (std::fabs(a[0]) <= lfe::math::kTinyDatumAngle_rad && std::fabs(a[1]) <= lfe::math::kTinyDatumAngle_rad &&
+        std::fabs(a[2]) <= lfe::math::kTinyDatumAngle_rad) {
+      continue;  // the short series (ROT-008)
+    }
     double sz, cz, sx, cx, sy, cy;
     lfe::math::sinCosSmall(0.5 * a[0], sz, cz);
     lfe::math::sinCosSmall(0.5 * a[1], sx, cx);
@@ -130,3 +140,65 @@ TEST(Rotation, DatumRotationMatchesSinCosSmall) {
     }
   }
 }
+
+// ROT-009: boresightOfScaled(q) is the boresight of q / |q| for any non-zero q.
+TEST(Rotation, BoresightOfScaled) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> n(0, 1);
+  std::uniform_real_distribution<double> scale(0.5, 2.0);
+  double worst = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    const Quat q = Quat(n(rng), n(rng), n(rng), n(rng)).normalized();
+    const double k = i % 2 == 0 ? scale(rng) : 1.0 + 1e-6 * n(rng);  // interpolated: |q| = 1 - O(1e-9)
+    Quat s = q;
+    s.coeffs() *= k;
+    const Vec3 want = q.toRotationMatrix().col(2);
+    worst = std::fmax(worst, (lfe::math::boresightOfScaled(s) - want).norm());
+    worst = std::fmax(worst, (lfe::math::boresightOfScaled(q) - lfe::math::boresightOf(q)).norm());
+  }
+  std::printf("\nROT-009 boresightOfScaled vs the unit boresight: max %.3g\n", worst);
+  CHECK(worst < 2e-15);
+}
+
+#if LDBL_MANT_DIG >= 64
+// ROT-008: for |angles| <= kTinyDatumAngle_rad datumRotation's short series is within its bound of
+// the exact quaternion of Rz(yaw) Rx(roll) Ry(pitch) (long double sinl/cosl of the half-angles,
+// composed in long double). Left out where long double is double (Cortex-M7's newlib).
+TEST(Rotation, TinyDatumRotationSeries) {
+  std::mt19937_64 rng(8);
+  const double lim = lfe::math::kTinyDatumAngle_rad;
+  std::uniform_real_distribution<double> d(-lim, lim);
+  double worst_vec = 0.0, worst_w = 0.0, worst_rot = 0.0;
+  const double edges[] = {0.0, lim, -lim, 1e-12, -3e-9, 5e-4, 2e-4};
+  for (int i = 0; i < 400000; ++i) {
+    double a[3] = {d(rng), d(rng), d(rng)};
+    if (i < 7 * 7 * 7) {  // every combination of the edge values
+      a[0] = edges[i % 7], a[1] = edges[(i / 7) % 7], a[2] = edges[i / 49];
+    } else if (i % 3 == 0) {
+      std::uniform_real_distribution<double> e(-1e-5, 1e-5);  // the models' few arcseconds
+      a[0] = e(rng), a[1] = e(rng), a[2] = e(rng);
+    }
+    const long double sz = std::sin(0.5L * a[0]), cz = std::cos(0.5L * a[0]);
+    const long double sx = std::sin(0.5L * a[1]), cx = std::cos(0.5L * a[1]);
+    const long double sy = std::sin(0.5L * a[2]), cy = std::cos(0.5L * a[2]);
+    const long double pw = cz * cx, px = cz * sx, py = sz * sx, pz = cx * sz;
+    const long double e[4] = {pw * cy - py * sy, px * cy - pz * sy, pw * sy + py * cy, pz * cy + px * sy};
+    const Quat q = lfe::math::datumRotation(a);
+    const long double g[4] = {q.w(), q.x(), q.y(), q.z()};
+    for (int k = 1; k < 4; ++k) worst_vec = std::fmax(worst_vec, static_cast<double>(std::fabs(g[k] - e[k])));
+    worst_w = std::fmax(worst_w, static_cast<double>(std::fabs(g[0] - e[0])));
+    // Rotation error: 2 |vector part of conj(e) * (g / |g|)|, in long double.
+    const long double ng = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2] + g[3] * g[3]);
+    const long double h[4] = {g[0] / ng, g[1] / ng, g[2] / ng, g[3] / ng};
+    const long double vx = e[0] * h[1] - e[1] * h[0] - e[2] * h[3] + e[3] * h[2];
+    const long double vy = e[0] * h[2] - e[2] * h[0] - e[3] * h[1] + e[1] * h[3];
+    const long double vz = e[0] * h[3] - e[3] * h[0] - e[1] * h[2] + e[2] * h[1];
+    worst_rot = std::fmax(worst_rot, static_cast<double>(2.0L * std::sqrt(vx * vx + vy * vy + vz * vz)));
+  }
+  std::printf("\nROT-008 short series, |angles| <= %.0e rad: vector part %.3g, w %.3g, rotation %.3g rad\n",
+              lim, worst_vec, worst_w, worst_rot);
+  CHECK(worst_vec <= 1e-18);
+  CHECK(worst_w <= 4.5e-16);  // 2 ulp of 1: the rounding of the cosines and of the composition
+  CHECK(worst_rot <= 2e-18);
+}
+#endif
