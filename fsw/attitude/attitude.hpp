@@ -16,10 +16,20 @@
 
 namespace lfe {
 
+namespace detail {
+// Two doubles as one GCC vector (lane-wise IEEE arithmetic: SSE2 on x86-64, the same scalar
+// operations in the same order on targets without double SIMD; -ffp-contract=off keeps them unfused).
+typedef double Lanes2 __attribute__((vector_size(16)));
+}  // namespace detail
+
 // Constant geometry of one pair, derived once from the nominal installations.
 // The pair basis is u ~ b1 + b2, v ~ b1 - b2, w = u x v (orthonormal for unit b1, b2).
 struct PairGeometry {
   Quat q_basis_from_body;    // conj of the nominal basis [u v w] in body
+  // The same quaternion b as the constants of the product a * b on two vector lanes (w, x), (y, z)
+  // (pairAttitude): (bw, bx), (-bx, bw), (-by, bz), (-bz, -by), (by, bz), (-bz, by), (bw, -bx),
+  // (bx, bw) (ATT-008).
+  detail::Lanes2 basis_lanes[8];
   double sum_norm;           // |b1 + b2| of the nominal boresights
   double diff_norm;          // |b1 - b2| of the nominal boresights
   double nominal_angle_rad;  // nominal inter-boresight angle = 2 atan2(diff_norm, sum_norm)
@@ -123,7 +133,15 @@ LFE_HOT_INLINE bool pairAttitude(const Vec3& b1_j2000, const Vec3& b2_j2000,
   //   R [u v w]_body = [u v w]_j2000  =>  q = q([u v w]_j2000) * conj(q([u v w]_body)).
   // Both factors are unit to rounding (an orthonormal basis, a normalised constant): no
   // normalisation here; fusion normalises, and the compensator normalises its output once.
-  out.q_j2000_from_pair = detail::quatOfBasis(b) * geometry.q_basis_from_body;
+  // The product on two lanes: (w, x) = aw K0 + ax K1 + ay K2 + az K3, (y, z) = aw K4 + ... + az K7
+  // with the lane constants K of the body basis (PairGeometry::basis_lanes), summed in that order.
+  const Quat a = detail::quatOfBasis(b);
+  using detail::Lanes2;
+  const Lanes2* const k = geometry.basis_lanes;
+  const Lanes2 aw = {a.w(), a.w()}, ax = {a.x(), a.x()}, ay = {a.y(), a.y()}, az = {a.z(), a.z()};
+  const Lanes2 r01 = ((aw * k[0] + ax * k[1]) + ay * k[2]) + az * k[3];
+  const Lanes2 r23 = ((aw * k[4] + ax * k[5]) + ay * k[6]) + az * k[7];
+  out.q_j2000_from_pair = Quat(r01[0], r01[1], r23[0], r23[1]);
   // angle = 2 atan(nd / ns): the deviation from nominal by the angle-difference formula, so that
   // a few arcseconds are not computed as the difference of two angles near 1 rad.
   const double num = b.diff_norm * geometry.sum_norm - b.sum_norm * geometry.diff_norm;

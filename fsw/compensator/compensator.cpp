@@ -321,7 +321,20 @@ struct CycleSets {
 }  // namespace
 
 void Compensator::step(double t_s, CycleOutput& out) {
-  out = CycleOutput{};
+  // Every field 0 (value initialisation), as 16-byte stores of zero rather than a string store.
+  {
+    typedef double Zero2 __attribute__((vector_size(16)));
+    static_assert(sizeof(CycleOutput) % 8 == 0, "CycleOutput is whole 8-byte words");
+    const Zero2 zero = {0.0, 0.0};
+    unsigned char* const p = reinterpret_cast<unsigned char*>(&out);
+    LFE_UNROLL(9)
+    for (size_t i = 0; i + 16 <= sizeof(CycleOutput); i += 16) {
+      __builtin_memcpy(p + i, &zero, 16);
+    }
+    if (sizeof(CycleOutput) % 16 != 0) {
+      __builtin_memcpy(p + sizeof(CycleOutput) - 8, &zero, 8);
+    }
+  }
   ++counters_.cycles;
   if (!std::isfinite(t_s)) {
     ++counters_.cycles_by_mode[0];  // no epoch: no attitude, and the time limits stay as they were

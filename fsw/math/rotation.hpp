@@ -23,13 +23,13 @@ namespace lfe::math {
 inline Quat toEigen(const WireQuat& q) { return Quat(q.w, q.x, q.y, q.z); }
 inline WireQuat toWire(const Quat& q) { return WireQuat{q.w(), q.x(), q.y(), q.z()}; }
 
-// Datum angles up to this magnitude [rad] take datumRotation's short series (ROT-008): the
-// models' corrections are tens of arcseconds (the seed's largest, 40" = 1.9e-4 rad), so every
-// angle of a flight table lies far inside it; a larger angle takes the general path.
+// Datum angles whose magnitudes sum to at most this [rad] take datumRotation's short series
+// (ROT-008): the models' corrections are tens of arcseconds (the seed's largest, 40" = 1.9e-4 rad),
+// so a flight table's three angles lie well inside it; larger angles take the general path.
 constexpr double kTinyDatumAngle_rad = 1.0e-3;
 
 // q_target_from_source for datum angles [yaw, roll, pitch] in rad. Three paths, by magnitude:
-// - all |angles| <= kTinyDatumAngle_rad (the per-cycle case): the half-angle sines and cosines
+// - |yaw| + |roll| + |pitch| <= kTinyDatumAngle_rad (the per-cycle case; so each is within it): the half-angle sines and cosines
 //   from the full angle a by the short series sin(a/2) = a (1/2 - a^2/48) and
 //   cos(a/2) = 1 + a^2 (-1/8 + a^2/384); the first omitted terms, a^5/3840 and a^6/46080, are
 //   below 2.7e-19 and 2.2e-23 at 1e-3 rad (ROT-008; docs/design/math.md);
@@ -44,8 +44,8 @@ typedef double Lanes2 __attribute__((vector_size(16)));
 LFE_HOT_INLINE Quat datumRotation(const double angles_rad[3]) {
   const double yaw = angles_rad[0], roll = angles_rad[1], pitch = angles_rad[2];
   double sz, cz, sx, cx, sy, cy;  // half-angle sines and cosines: yaw (z), roll (x), pitch (y)
-  if (std::fabs(yaw) <= kTinyDatumAngle_rad && std::fabs(roll) <= kTinyDatumAngle_rad &&
-      std::fabs(pitch) <= kTinyDatumAngle_rad) {
+  // One compare for the three: the sum of the magnitudes (false for NaN).
+  if (std::fabs(yaw) + std::fabs(roll) + std::fabs(pitch) <= kTinyDatumAngle_rad) {
     static constexpr Lanes2 kS0 = {0.5, 0.5}, kS1 = {-1.0 / 48.0, -1.0 / 48.0};
     static constexpr Lanes2 kC0 = {1.0, 1.0}, kC1 = {-0.125, -0.125}, kC2 = {1.0 / 384.0, 1.0 / 384.0};
     const Lanes2 a = {yaw, roll};

@@ -1,6 +1,7 @@
 // Attitude unit (docs/design/attitude.md, ATT-xxx). Truth is built with Eigen AngleAxis (libm),
 // independently of the code under test.
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "attitude/attitude.hpp"
@@ -137,4 +138,34 @@ TEST(Attitude, AlignedSum) {
     DOUBLES_EQUAL(s.z() * inv, f.z(), 0.0);
   }
   CHECK(lfe::alignedSum(nullptr, 0).w() == 1.0);
+}
+
+// ATT-008: the pair attitude is the Hamilton product q([u v w]_J2000) * q_basis_from_body, formed on
+// two vector lanes from the geometry's lane constants: within 2 ulp of 1 per component of Eigen's
+// product of the same two factors (the order of the sums differs).
+TEST(Attitude, PairProductOnLanes) {
+  std::mt19937_64 rng(13);
+  const Quat qa = install(0.7, 0.0, 0.2), qb = install(0.7, 1.9, -0.5);
+  lfe::PairGeometry g;
+  CHECK(lfe::makePairGeometry(lfe::math::boresightOf(qa), lfe::math::boresightOf(qb), g));
+  const Quat& c = g.q_basis_from_body;
+  const double want_lanes[8][2] = {{c.w(), c.x()}, {-c.x(), c.w()}, {-c.y(), c.z()}, {-c.z(), -c.y()},
+                                   {c.y(), c.z()}, {-c.z(), c.y()}, {c.w(), -c.x()}, {c.x(), c.w()}};
+  for (int i = 0; i < 8; ++i) {
+    DOUBLES_EQUAL(want_lanes[i][0], g.basis_lanes[i][0], 0.0);
+    DOUBLES_EQUAL(want_lanes[i][1], g.basis_lanes[i][1], 0.0);
+  }
+  double worst = 0.0;
+  for (int i = 0; i < 2000; ++i) {
+    const Quat q_true = randomQuat(rng);
+    const Vec3 ba = lfe::math::boresightOf(q_true * qa), bb = lfe::math::boresightOf(q_true * qb);
+    lfe::PairAttitude pa;
+    CHECK(lfe::pairAttitude(ba, bb, g, pa));
+    lfe::detail::Basis b{};
+    CHECK(lfe::detail::makeBasis(ba, bb, b));
+    const Quat want = lfe::detail::quatOfBasis(b) * c;  // Eigen's product
+    worst = std::fmax(worst, (want.coeffs() - pa.q_j2000_from_pair.coeffs()).cwiseAbs().maxCoeff());
+  }
+  std::printf("\nATT-008 pair product on lanes vs Eigen's: max component difference %.3g\n", worst);
+  CHECK(worst <= 4.5e-16);
 }

@@ -122,8 +122,7 @@ TEST(Rotation, DatumRotationMatchesSinCosSmall) {
       a[0] = std::nextafter(lfe::math::kTinyDatumAngle_rad, 1.0) * (i % 2000 == 1 ? -1.0 : 1.0);
       a[1] *= 0.01, a[2] *= 0.01;
     }
-    if (std::fabs(a[0]) <= lfe::math::kTinyDatumAngle_rad && std::fabs(a[1]) <= lfe::math::kTinyDatumAngle_rad &&
-        std::fabs(a[2]) <= lfe::math::kTinyDatumAngle_rad) {
+    if (std::fabs(a[0]) + std::fabs(a[1]) + std::fabs(a[2]) <= lfe::math::kTinyDatumAngle_rad) {
       continue;  // the short series (ROT-008)
     }
     double sz, cz, sx, cx, sy, cy;
@@ -161,7 +160,7 @@ TEST(Rotation, BoresightOfScaled) {
 }
 
 #if LDBL_MANT_DIG >= 64
-// ROT-008: for |angles| <= kTinyDatumAngle_rad datumRotation's short series is within its bound of
+// ROT-008: for |yaw| + |roll| + |pitch| <= kTinyDatumAngle_rad datumRotation's short series is within its bound of
 // the exact quaternion of Rz(yaw) Rx(roll) Ry(pitch) (long double sinl/cosl of the half-angles,
 // composed in long double). Left out where long double is double (Cortex-M7's newlib).
 TEST(Rotation, TinyDatumRotationSeries) {
@@ -169,15 +168,22 @@ TEST(Rotation, TinyDatumRotationSeries) {
   const double lim = lfe::math::kTinyDatumAngle_rad;
   std::uniform_real_distribution<double> d(-lim, lim);
   double worst_vec = 0.0, worst_w = 0.0, worst_rot = 0.0;
-  const double edges[] = {0.0, lim, -lim, 1e-12, -3e-9, 5e-4, 2e-4};
+  const double edges[] = {0.0, lim, -lim, 1e-12, -3e-9, 5e-4, -2e-4};
+  int n = 0;
   for (int i = 0; i < 400000; ++i) {
     double a[3] = {d(rng), d(rng), d(rng)};
-    if (i < 7 * 7 * 7) {  // every combination of the edge values
+    if (i < 7 * 7 * 7) {  // every combination of the edge values (those inside the range below)
       a[0] = edges[i % 7], a[1] = edges[(i / 7) % 7], a[2] = edges[i / 49];
     } else if (i % 3 == 0) {
       std::uniform_real_distribution<double> e(-1e-5, 1e-5);  // the models' few arcseconds
       a[0] = e(rng), a[1] = e(rng), a[2] = e(rng);
+    } else if (i % 3 == 1) {  // one angle up to the whole range, the other two sharing the rest
+      a[1] *= 0.5 * (1.0 - std::fabs(a[0]) / lim), a[2] = std::copysign(lim - std::fabs(a[0]) - std::fabs(a[1]), a[2]);
     }
+    if (!(std::fabs(a[0]) + std::fabs(a[1]) + std::fabs(a[2]) <= lim)) {
+      continue;  // outside the short series' range
+    }
+    ++n;
     const long double sz = std::sin(0.5L * a[0]), cz = std::cos(0.5L * a[0]);
     const long double sx = std::sin(0.5L * a[1]), cx = std::cos(0.5L * a[1]);
     const long double sy = std::sin(0.5L * a[2]), cy = std::cos(0.5L * a[2]);
@@ -195,8 +201,9 @@ TEST(Rotation, TinyDatumRotationSeries) {
     const long double vz = e[0] * h[3] - e[3] * h[0] - e[1] * h[2] + e[2] * h[1];
     worst_rot = std::fmax(worst_rot, static_cast<double>(2.0L * std::sqrt(vx * vx + vy * vy + vz * vz)));
   }
-  std::printf("\nROT-008 short series, |angles| <= %.0e rad: vector part %.3g, w %.3g, rotation %.3g rad\n",
-              lim, worst_vec, worst_w, worst_rot);
+  std::printf("\nROT-008 short series, %d cases, |yaw| + |roll| + |pitch| <= %.0e rad: vector part %.3g, w %.3g, "
+              "rotation %.3g rad\n", n, lim, worst_vec, worst_w, worst_rot);
+  CHECK(n > 200000);
   CHECK(worst_vec <= 1e-18);
   CHECK(worst_w <= 4.5e-16);  // 2 ulp of 1: the rounding of the cosines and of the composition
   CHECK(worst_rot <= 2e-18);
