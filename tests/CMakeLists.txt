@@ -54,6 +54,11 @@ function(lfe_add_runner area unit)
     LFE_TEST_DATA_DIR="${LFE_TEST_DATA_DIR}"
     LFE_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
     LFE_ICD_PAGES="${LFE_ICD_PAGES}")
+  if(CMAKE_CROSSCOMPILING)
+    # Under qemu the long accuracy sweeps run a reduced grid (the test says which); the host keeps
+    # the full one.
+    target_compile_definitions(${target} PRIVATE LFE_TEST_REDUCED_GRID=1)
+  endif()
   add_test(NAME ${area}.${unit} COMMAND ${target})
 endfunction()
 

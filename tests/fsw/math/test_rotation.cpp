@@ -162,7 +162,15 @@ TEST(Rotation, BoresightOfScaled) {
 #if LDBL_MANT_DIG >= 64
 // ROT-008: for |yaw| + |roll| + |pitch| <= kTinyDatumAngle_rad datumRotation's short series is within its bound of
 // the exact quaternion of Rz(yaw) Rx(roll) Ry(pitch) (long double sinl/cosl of the half-angles,
-// composed in long double). Left out where long double is double (Cortex-M7's newlib).
+// composed in long double). Left out where long double is double (Cortex-M7's newlib). The cross
+// builds (LFE_TEST_REDUCED_GRID, tests/CMakeLists.txt) run a tenth of the random cases, the edge
+// combinations all the same: qemu-ppc emulates the long double arithmetic in software, and the
+// full grid took ~235 s there; the host runs the full grid.
+#ifdef LFE_TEST_REDUCED_GRID
+constexpr int kTinySeriesDraws = 40000;
+#else
+constexpr int kTinySeriesDraws = 400000;
+#endif
 TEST(Rotation, TinyDatumRotationSeries) {
   std::mt19937_64 rng(8);
   const double lim = lfe::math::kTinyDatumAngle_rad;
@@ -170,7 +178,7 @@ TEST(Rotation, TinyDatumRotationSeries) {
   double worst_vec = 0.0, worst_w = 0.0, worst_rot = 0.0;
   const double edges[] = {0.0, lim, -lim, 1e-12, -3e-9, 5e-4, -2e-4};
   int n = 0;
-  for (int i = 0; i < 400000; ++i) {
+  for (int i = 0; i < kTinySeriesDraws; ++i) {
     double a[3] = {d(rng), d(rng), d(rng)};
     if (i < 7 * 7 * 7) {  // every combination of the edge values (those inside the range below)
       a[0] = edges[i % 7], a[1] = edges[(i / 7) % 7], a[2] = edges[i / 49];
@@ -203,7 +211,7 @@ TEST(Rotation, TinyDatumRotationSeries) {
   }
   std::printf("\nROT-008 short series, %d cases, |yaw| + |roll| + |pitch| <= %.0e rad: vector part %.3g, w %.3g, "
               "rotation %.3g rad\n", n, lim, worst_vec, worst_w, worst_rot);
-  CHECK(n > 200000);
+  CHECK(n > kTinySeriesDraws / 2);
   CHECK(worst_vec <= 1e-18);
   CHECK(worst_w <= 4.5e-16);  // 2 ulp of 1: the rounding of the cosines and of the composition
   CHECK(worst_rot <= 2e-18);
