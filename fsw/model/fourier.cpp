@@ -159,8 +159,62 @@ void evaluateSets(const DatumSet* const* sets, int count, const Harmonics& h,
   evaluateAll(sets, count, h, angles_rad);
 }
 
+namespace {
+
+// evaluateOne for M = kMaxHarmonics with the harmonics as the lane pairs the sums load,
+// c[j] = (cos_nu[2j], cos_nu[2j + 1]) and s[j] = (sin_nu[2j], sin_nu[2j + 1]): the same products
+// and sums in the same order, so the same bits; the yaw and roll sums are finished on two lanes
+// (lane 0 yaw, lane 1 roll: each lane a0 + (S_odd + S_even), as evaluateOne's scalars).
+LFE_HOT_INLINE void evaluateOneFull(const DatumSet& set, const Lanes* c, const Lanes* s,
+                                    double out_rad[kAxisCount]) {
+  const AxisCoefficients& y = set.axis[0];
+  const AxisCoefficients& r = set.axis[1];
+  const AxisCoefficients& p = set.axis[2];
+  Lanes acc_y = {0.0, 0.0}, acc_r = {0.0, 0.0}, acc_p = {0.0, 0.0};
+LFE_UNROLL(4)
+  for (int j = 0; j < kMaxHarmonics / 2; ++j) {
+    const int n = 2 * j;
+    acc_y += load2(&y.a_arcsec[n]) * c[j] + load2(&y.b_arcsec[n]) * s[j];
+    acc_r += load2(&r.a_arcsec[n]) * c[j] + load2(&r.b_arcsec[n]) * s[j];
+    acc_p += load2(&p.a_arcsec[n]) * c[j] + load2(&p.b_arcsec[n]) * s[j];
+  }
+  const Lanes odd = {acc_y[0], acc_r[0]}, even = {acc_y[1], acc_r[1]};
+  const Lanes a0 = {wide(y.a0_arcsec), wide(r.a0_arcsec)};
+  const Lanes k = {kRadPerArcsec, kRadPerArcsec};
+  const Lanes yr = (a0 + (odd + even)) * k;
+  out_rad[0] = yr[0];
+  out_rad[1] = yr[1];
+  out_rad[2] = (wide(p.a0_arcsec) + (acc_p[0] + acc_p[1])) * kRadPerArcsec;
+}
+
+}  // namespace
+
 void evaluateSetsFromPhasor(double c1, double s1, int m, const DatumSet* const* sets, int count,
                             double (*angles_rad)[kAxisCount]) {
+  if (clampHarmonics(m) == kMaxHarmonics && count >= 0 && count <= kMaxSetsPerCycle) {
+    // The flight tables' M: harmonicsFromPhasor's recurrence, its (cos nu, sin nu) vectors
+    // regrouped into the pairs the sums load, without a pass through a Harmonics array.
+    typedef double Pair2 __attribute__((vector_size(16)));
+    const Pair2 rot_c = {c1, c1};
+    const Pair2 rot_s = {-s1, s1};
+    Pair2 z[kMaxHarmonics];
+    z[0] = Pair2{c1, s1};
+LFE_UNROLL(8)
+    for (int n = 1; n < kMaxHarmonics; ++n) {
+      const Pair2 swapped = {z[n - 1][1], z[n - 1][0]};
+      z[n] = z[n - 1] * rot_c + swapped * rot_s;
+    }
+    Lanes c[kMaxHarmonics / 2], s[kMaxHarmonics / 2];
+LFE_UNROLL(4)
+    for (int j = 0; j < kMaxHarmonics / 2; ++j) {
+      c[j] = Lanes{z[2 * j][0], z[2 * j + 1][0]};
+      s[j] = Lanes{z[2 * j][1], z[2 * j + 1][1]};
+    }
+    for (int k = 0; k < count; ++k) {
+      evaluateOneFull(*sets[k], c, s, angles_rad[k]);
+    }
+    return;
+  }
   Harmonics h;  // local, not handed out: the compiler keeps what it can in registers
   harmonicsFromPhasor(c1, s1, m, h);
   evaluateAll(sets, count, h, angles_rad);
