@@ -52,8 +52,8 @@ struct PreparedCycle {
 // refuses a fix whose argument of latitude jumps against the last one, CMP-013; 100-s blocks did).
 int preparedCycles(const lfe::sim::SimpleScenario& s) {
   const double du = lfe::sim::orbitAt(s, s.t_start_s + 1.0).u_rad - lfe::sim::orbitAt(s, s.t_start_s).u_rad;
-  const double rate = du > 0.0 ? du : du + 2.0 * M_PI;  // [rad/s]
-  return static_cast<int>(std::lround(2.0 * M_PI / rate / s.mission.cycle_period_s));
+  const double rate = du > 0.0 ? du : du + lfe::math::kTwoPi;  // [rad/s] (no M_PI: strict newlib on the M7 lacks it)
+  return static_cast<int>(std::lround(lfe::math::kTwoPi / rate / s.mission.cycle_period_s));
 }
 
 std::vector<PreparedCycle> prepare(const lfe::sim::SimpleScenario& s) {
