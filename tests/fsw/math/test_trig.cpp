@@ -86,6 +86,16 @@ constexpr double kSinCosBoundUlp = 1.0;      // MATH-002
 constexpr double kSmallBoundUlp = 0.51;      // MATH-004
 constexpr double kAtan2BoundUlp = 2.0;       // MATH-006
 
+// The cross builds (LFE_TEST_REDUCED_GRID, tests/CMakeLists.txt) run every tenth point of the
+// dense grids below and a tenth of the random draws: under qemu-ppc the long double references
+// (IBM double-double, in software) made these tests take ~260 of test_fsw_math's ~280 s. The grids
+// keep their ranges and the edge points; the host runs them in full.
+#ifdef LFE_TEST_REDUCED_GRID
+constexpr int kGridStride = 10;
+#else
+constexpr int kGridStride = 1;
+#endif
+
 }  // namespace
 
 TEST_GROUP(Trig){};
@@ -95,10 +105,10 @@ TEST_GROUP(Trig){};
 TEST(Trig, SinCosDenseGridWithinBound) {
   SinCosStats st;
   const int n = 2000000;
-  for (int i = 0; i <= n; ++i) {
+  for (int i = 0; i <= n; i += kGridStride) {
     st.add(-2.0 * lfe::math::kTwoPi / 2.0 + 2.0 * lfe::math::kTwoPi * static_cast<double>(i) / n);
   }
-  st.print("MATH-002 [-2pi, 2pi], 2000001 points");
+  st.print(kGridStride == 1 ? "MATH-002 [-2pi, 2pi], 2000001 points" : "MATH-002 [-2pi, 2pi], every 10th of 2000001 points");
   CHECK(st.sin_ours.ulp <= kSinCosBoundUlp);
   CHECK(st.cos_ours.ulp <= kSinCosBoundUlp);
 }
@@ -110,15 +120,15 @@ TEST(Trig, SinCosWideRangeWithinBound) {
   std::mt19937_64 rng(20240601u);
   std::uniform_real_distribution<double> uniform(-lfe::math::kTrigMaxArg_rad,
                                                  lfe::math::kTrigMaxArg_rad);
-  for (int i = 0; i < 300000; ++i) {
+  for (int i = 0; i < 300000 / kGridStride; ++i) {
     st.add(uniform(rng));
   }
   std::uniform_real_distribution<double> log2_mag(-26.0, std::log2(lfe::math::kTrigMaxArg_rad));
-  for (int i = 0; i < 100000; ++i) {
+  for (int i = 0; i < 100000 / kGridStride; ++i) {
     const double x = std::exp2(log2_mag(rng));
     st.add((i & 1) != 0 ? -x : x);
   }
-  st.print("MATH-002 |x| <= 1e5, 400000 points");
+  st.print(kGridStride == 1 ? "MATH-002 |x| <= 1e5, 400000 points" : "MATH-002 |x| <= 1e5, 40000 points");
   CHECK(st.sin_ours.ulp <= kSinCosBoundUlp);
   CHECK(st.cos_ours.ulp <= kSinCosBoundUlp);
 }
@@ -129,7 +139,7 @@ TEST(Trig, SinCosWideRangeWithinBound) {
 TEST(Trig, SinCosNearMultiplesOfHalfPiWithinBound) {
   SinCosStats st;
   const int k_max = static_cast<int>(lfe::math::kTrigMaxArg_rad / (kPiL / 2.0L));
-  for (int k = -k_max; k <= k_max; ++k) {
+  for (int k = -k_max; k <= k_max; k += (k > -k_max && k < k_max - kGridStride) ? kGridStride : 1) {
     const double x0 = static_cast<double>(static_cast<long double>(k) * (kPiL / 2.0L));
     double lo = x0;
     double hi = x0;
@@ -239,7 +249,7 @@ TEST(Trig, SinCosSmallWithinBound) {
   MaxError es_libm;
   const int n = 1000000;
   const double x_max = lfe::math::kSmallAngleMax_rad;
-  for (int i = 0; i <= n; ++i) {
+  for (int i = 0; i <= n; i += kGridStride) {
     const double x = -x_max + 2.0 * x_max * static_cast<double>(i) / n;
     double s = 0.0;
     double c = 0.0;
