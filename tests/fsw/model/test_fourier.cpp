@@ -170,13 +170,22 @@ TEST(Fourier, SetsFromPhasorMatchTwoSteps) {
   CHECK(sameBits(0.0, untouched[0][0]));
 }
 
+// The cross builds (LFE_TEST_REDUCED_GRID, tests/CMakeLists.txt) run every tenth grid point and a
+// tenth of the random values of u below: under qemu-ppc the long double references (IBM
+// double-double, in software) made this runner take 96 s. The host runs the full sweeps.
 #if LFE_TEST_HAVE_WIDE
+#ifdef LFE_TEST_REDUCED_GRID
+constexpr int kSweepStride = 10;
+#else
+constexpr int kSweepStride = 1;
+#endif
+
 // MDL-002: the recurrence error stays within n * 5e-16 for every n <= 8 over a dense grid of
 // u in [0, 2 pi) (200,000 points), against cosl(n u), sinl(n u).
 TEST(Fourier, HarmonicRecurrenceErrorBounded) {
   double max_err[kMaxHarmonics] = {};
   const int points = 200000;
-  for (int i = 0; i < points; ++i) {
+  for (int i = 0; i < points; i += kSweepStride) {
     const double u_rad = lfe::math::kTwoPi * static_cast<double>(i) / points;
     Harmonics h{};
     computeHarmonics(u_rad, kMaxHarmonics, h);
@@ -214,7 +223,7 @@ TEST(Fourier, ModelMatchesDirectEvaluation) {
         sets[k] = &set[k];
       }
       const int count = 1 + trial;  // 1..4 sets in one pass
-      for (int i = 0; i < 5000; ++i) {
+      for (int i = 0; i < 5000 / kSweepStride; ++i) {
         const double u_rad = (i % 10 == 0) ? phase_wide(rng) : phase(rng);
         Harmonics h{};
         computeHarmonics(u_rad, m, h);
