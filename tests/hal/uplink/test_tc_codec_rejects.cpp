@@ -213,3 +213,29 @@ TEST(TcCodecRejects, ServiceTmRefusals) {
   noData.length = 0;
   LONGS_EQUAL(kDumpOverheadBytes, encodeDumpTm(noData, buf.data(), buf.size()));
 }
+
+// Every service TM encoder refuses a buffer one octet short of its packet (nothing meaningful
+// written) and encodes into the exact size; the status flags carry "active table expired" (bit 1).
+TEST(TcCodecRejects, TmEncodersRefuseShortBuffer) {
+  Packet buf(kMaxDumpTmBytes);
+  const AckTm ack{5, 1400000000.0, 17, 1, 0, 0};
+  LONGS_EQUAL(0, encodeAckTm(ack, buf.data(), kAckTmBytes - 1u));
+  LONGS_EQUAL(kAckTmBytes, encodeAckTm(ack, buf.data(), kAckTmBytes));
+  const EventTm ev{6, 1400000000.0, TableEvent{TableEventId::Activated, 0, 42, 0}};
+  LONGS_EQUAL(0, encodeEventTm(ev, buf.data(), kEventTmBytes - 1u));
+  LONGS_EQUAL(kEventTmBytes, encodeEventTm(ev, buf.data(), kEventTmBytes));
+  StatusTm st{};
+  st.t_s = 1400000000.0;
+  st.status.has_active = true;
+  st.status.active_expired = true;
+  LONGS_EQUAL(0, encodeStatusTm(st, buf.data(), kStatusTmBytes - 1u));
+  LONGS_EQUAL(kStatusTmBytes, encodeStatusTm(st, buf.data(), kStatusTmBytes));
+  LONGS_EQUAL(0x03, buf[15]);
+  StatusTm st_out{};
+  LONGS_EQUAL(static_cast<int>(Reject::None), static_cast<int>(decodeStatusTm(buf.data(), kStatusTmBytes, st_out)));
+  CHECK(st_out.status.has_active && st_out.status.active_expired && !st_out.status.activation_pending);
+  const Packet img = makeImage(7);
+  const DumpTm dump{3, 1400000000.0, 1, 7, static_cast<uint16_t>(img.size()), 0, 64, img.data()};
+  LONGS_EQUAL(0, encodeDumpTm(dump, buf.data(), kDumpOverheadBytes + 63u));
+  LONGS_EQUAL(kDumpOverheadBytes + 64u, encodeDumpTm(dump, buf.data(), kDumpOverheadBytes + 64u));
+}
