@@ -12,6 +12,7 @@
 #include "compensator/compensator.hpp"
 #include "runner/cycle_runner.hpp"
 #include "store/table_store.hpp"
+#include "runner_ports.hpp"
 #include "support/uplink_fixture.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -22,48 +23,6 @@ using namespace uplink_test;
 
 namespace {
 constexpr double kT = 1400001000.0;
-using Packet = std::vector<uint8_t>;
-
-struct Queue final : public TelecommandPort, public StarSensorPort, public GpsPort {
-  std::vector<Packet> q;
-  size_t next = 0;
-  PortStatus receive(uint8_t* buf, size_t cap, size_t& len) override {
-    if (next >= q.size()) return PortStatus::Empty;
-    const Packet& p = q[next++];
-    len = p.size() < cap ? p.size() : cap;
-    std::memcpy(buf, p.data(), len);
-    return PortStatus::Ok;
-  }
-};
-
-struct Sink final : public TelemetrySink {
-  std::vector<Packet> tm;
-  SendStatus send(const uint8_t* p, size_t n) override {
-    tm.emplace_back(p, p + n);
-    return SendStatus::SendOk;
-  }
-  std::vector<AckTm> acks() const {
-    std::vector<AckTm> out;
-    for (const Packet& p : tm) {
-      AckTm a{};
-      if (decodeAckTm(p.data(), p.size(), a) == Reject::None) out.push_back(a);
-    }
-    return out;
-  }
-  std::vector<TableEvent> events() const {
-    std::vector<TableEvent> out;
-    for (const Packet& p : tm) {
-      EventTm e{};
-      if (decodeEventTm(p.data(), p.size(), e) == Reject::None) out.push_back(e.event);
-    }
-    return out;
-  }
-  int count(TableEventId id) const {
-    int n = 0;
-    for (const TableEvent& e : events()) n += e.id == id ? 1 : 0;
-    return n;
-  }
-};
 
 struct MemStore final : public NvStorePort {
   uint8_t bytes[kSlotCount][kStoreSlotBytes] = {};

@@ -9,6 +9,7 @@
 #include "codec/telecommands.hpp"
 #include "compensator/compensator.hpp"
 #include "runner/cycle_runner.hpp"
+#include "runner_ports.hpp"
 #include "support/uplink_fixture.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -19,53 +20,11 @@ using namespace uplink_test;
 
 namespace {
 constexpr double kT = 1400001000.0;
-using Packet = std::vector<uint8_t>;
-
-struct Port final : public TelecommandPort, public StarSensorPort, public GpsPort {
-  std::vector<Packet> q;
-  size_t next = 0;
-  int errors_before = 0;  // this many receive calls return Error first
-  PortStatus receive(uint8_t* buf, size_t cap, size_t& len) override {
-    if (errors_before > 0) {
-      --errors_before;
-      return PortStatus::Error;
-    }
-    if (next >= q.size()) return PortStatus::Empty;
-    const Packet& p = q[next++];
-    len = p.size() < cap ? p.size() : cap;
-    std::memcpy(buf, p.data(), len);
-    return PortStatus::Ok;
-  }
-};
-
-struct Sink final : public TelemetrySink {
-  std::vector<Packet> tm;
-  SendStatus send(const uint8_t* p, size_t n) override {
-    tm.emplace_back(p, p + n);
-    return SendStatus::SendOk;
-  }
-  std::vector<AckTm> acks() const {
-    std::vector<AckTm> out;
-    for (const Packet& p : tm) {
-      AckTm a{};
-      if (decodeAckTm(p.data(), p.size(), a) == Reject::None) out.push_back(a);
-    }
-    return out;
-  }
-  std::vector<DumpTm> dumps() const {
-    std::vector<DumpTm> out;
-    for (const Packet& p : tm) {
-      DumpTm d{};
-      if (decodeDumpTm(p.data(), p.size(), d) == Reject::None) out.push_back(d);
-    }
-    return out;
-  }
-};
 
 struct Board {
   Compensator comp;
   TableService svc;
-  Port tc, star, gps;
+  Queue tc, star, gps;
   Sink sink;
   CycleRunner runner;
   uint16_t seq = 0;
