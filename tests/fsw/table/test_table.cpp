@@ -768,6 +768,28 @@ TEST(TableCorruption, EverySingleByteRejected) {
   CHECK(counts[static_cast<int>(TableStatus::BadMagic)] == 16);
 }
 
+// TBL-004, TBL-011: every single-bit corruption of the largest valid image (1,496 octets, 11,968
+// flips) is rejected, by the decoder and by the check-only validator the uplink uses; they agree.
+// Expectation: CRC-32 detects every single-bit error at any length, and header bits may fail an
+// earlier check first, so the status is never Ok.
+TEST(TableCorruption, EverySingleBitRejected) {
+  Image bad = img;
+  long flips = 0;
+  for (size_t bit = 0; bit < img.size() * 8; ++bit) {
+    bad[bit / 8] = static_cast<uint8_t>(img[bit / 8] ^ (1u << (bit % 8)));
+    const TableStatus s = decode(bad);
+    if (s == TableStatus::Ok) {
+      char msg[64];
+      std::snprintf(msg, sizeof msg, "bit %zu flipped: accepted", bit);
+      FAIL(msg);
+    }
+    STATUS_EQUAL(s, validateTable(bad.data(), bad.size(), nullptr));
+    bad[bit / 8] = img[bit / 8];
+    ++flips;
+  }
+  LONGS_EQUAL(1496L * 8L, flips);
+}
+
 // TBL-011: truncation at every length, and the image followed by extra bytes, are rejected.
 TEST(TableCorruption, TruncationAtEveryLength) {
   CoefficientTable out;
