@@ -150,21 +150,46 @@ LFE_HOT_INLINE bool pairAttitude(const Vec3& b1_j2000, const Vec3& b2_j2000,
   return true;
 }
 
+namespace detail {
+
+// A quaternion on two vector lanes in Eigen's storage order: (x, y), (z, w).
+struct QuatLanes {
+  Lanes2 xy, zw;
+};
+__attribute__((always_inline)) inline QuatLanes lanesOf(const Quat& q) {
+  return QuatLanes{Lanes2{q.x(), q.y()}, Lanes2{q.z(), q.w()}};
+}
+__attribute__((always_inline)) inline Quat quatOf(const QuatLanes& l) {
+  return Quat(l.zw[1], l.xy[0], l.xy[1], l.zw[0]);
+}
+
+// sum += sign(first . c) c: the term added component by component (times +-1, exact), the sign
+// from the dot product summed on the lanes as (x x + z z) + (y y + w w) (ATT-007).
+__attribute__((always_inline)) inline void addAligned(const QuatLanes& first, const QuatLanes& c,
+                                                      QuatLanes& sum) {
+  const Lanes2 m = first.xy * c.xy + first.zw * c.zw;
+  const double sign = m[0] + m[1] < 0.0 ? -1.0 : 1.0;
+  const Lanes2 f = {sign, sign};
+  sum.xy += f * c.xy;
+  sum.zw += f * c.zw;
+}
+
+}  // namespace detail
+
 // Sign-aligned sum of n quaternions that represent nearly the same rotation (each term's sign
-// chosen by its dot product with the first), not normalised: the fused attitude up to its norm, for
-// a caller that applies further rotations and normalises once at the end (ATT-007).
+// chosen by its dot product with the first, detail::addAligned), not normalised: the fused
+// attitude up to its norm, for a caller that applies further rotations and normalises once at the
+// end (ATT-007).
 LFE_HOT_INLINE Quat alignedSum(const Quat* q, int n) {
   if (n <= 0) {
     return Quat::Identity();
   }
-  double w = q[0].w(), x = q[0].x(), y = q[0].y(), z = q[0].z();
+  const detail::QuatLanes first = detail::lanesOf(q[0]);
+  detail::QuatLanes sum = first;
   for (int i = 1; i < n && i < 8; ++i) {
-    const double dot = q[0].w() * q[i].w() + q[0].x() * q[i].x() + q[0].y() * q[i].y() +
-                       q[0].z() * q[i].z();
-    const double sign = dot < 0.0 ? -1.0 : 1.0;
-    w += sign * q[i].w(), x += sign * q[i].x(), y += sign * q[i].y(), z += sign * q[i].z();
+    detail::addAligned(first, detail::lanesOf(q[i]), sum);
   }
-  return Quat(w, x, y, z);
+  return detail::quatOf(sum);
 }
 
 // Average of n unit quaternions that represent nearly the same rotation (sign-aligned sum,

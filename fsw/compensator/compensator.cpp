@@ -5,6 +5,7 @@
 
 #include "common/hot.hpp"
 #include "math/rotation.hpp"
+#include "model/fourier_lanes.hpp"
 #include "phase/phase.hpp"
 #include "common/poison.hpp"
 
@@ -105,6 +106,8 @@ Compensator::Compensator()
       configured_(false),
       table_(),
       has_table_(false),
+      tiny_sets_(0u),
+      abc_plan_(),
       heads_(),
       have_gps_(false),
       gps_t_s_(0.0),
@@ -164,6 +167,17 @@ TableStatus Compensator::installTable(const uint8_t* image, size_t length) {
   if (status == TableStatus::Ok) {
     status = decodeTable(image, length, table_);
     has_table_ = status == TableStatus::Ok;
+    // The sets whose every evaluation takes the tiny correction path (CMP-014): known once here,
+    // so that the cycle need not test the angles.
+    tiny_sets_ = 0u;
+    for (int i = 0; has_table_ && i < kSetCount; ++i) {
+      if (angleBoundRad(table_.sets[i], table_.harmonics) <= math::kTinyDatumAngle_rad) {
+        tiny_sets_ = static_cast<uint8_t>(tiny_sets_ | (1u << i));
+      }
+    }
+    if (has_table_) {
+      planSets(table_, tiny_sets_, 7u, 7u, abc_plan_);
+    }
   }
   return status;
 }
@@ -252,41 +266,42 @@ Reject Compensator::ingestGps(const GpsFix& fix) {
 LFE_HOT_INLINE bool Compensator::alignHead(int head, double t_s, Quat& q_out,
                                            bool& extrapolated) const {
   const HeadHistory& hist = heads_[head];
-  const Sample* s = hist.samples();
-  const unsigned n = hist.n;
+  const Sample* const s = hist.samples();
+  const Sample* const end = s + hist.n;
   extrapolated = false;
-  unsigned i = n;  // first sample not before the epoch; searched from the newest, since only the
-                   // few samples received after the epoch lie above it
-  while (i > 0u && !(s[i - 1u].t_s < t_s)) {
-    --i;
+  const Sample* p = end;  // first sample not before the epoch; searched from the newest, since
+                          // only the few samples received after the epoch lie above it
+  while (p != s && !(p[-1].t_s < t_s)) {
+    --p;
   }
-  unsigned i0, i1;  // the two samples to blend
-  if (i < n) {
-    if (s[i].t_s == t_s) {
-      q_out = math::toEigen(s[i].q_j2000_from_sensor);  // as received (| |q| - 1 | <= 1e-6)
+  const Sample* s0;  // the two samples to blend
+  const Sample* s1;
+  if (p != end) {
+    if (p->t_s == t_s) {
+      q_out = math::toEigen(p->q_j2000_from_sensor);  // as received (| |q| - 1 | <= 1e-6)
       return true;
     }
-    if (i == 0u) {
+    if (p == s) {
       return false;  // every sample is after the epoch: no backward extrapolation
     }
-    i0 = i - 1u;
-    i1 = i;
+    s0 = p - 1;
+    s1 = p;
   } else {
     // Every sample is before the epoch: bounded linear extrapolation from the newest two.
-    if (n < 2u || t_s - s[n - 1u].t_s > config_.max_extrapolation_s ||
-        s[n - 1u].t_s - s[n - 2u].t_s < config_.min_extrapolation_base_s) {
+    if (end - s < 2 || t_s - end[-1].t_s > config_.max_extrapolation_s ||
+        end[-1].t_s - end[-2].t_s < config_.min_extrapolation_base_s) {
       return false;
     }
-    i0 = n - 2u;
-    i1 = n - 1u;
+    s0 = end - 2;
+    s1 = end - 1;
     extrapolated = true;
   }
-  const double gap = s[i1].t_s - s[i0].t_s;
+  const double gap = s1->t_s - s0->t_s;
   if (gap > config_.max_interpolation_gap_s) {
     extrapolated = false;
     return false;
   }
-  q_out = lerp(s[i0].q_j2000_from_sensor, s[i1].q_j2000_from_sensor, (t_s - s[i0].t_s) / gap);
+  q_out = lerp(s0->q_j2000_from_sensor, s1->q_j2000_from_sensor, (t_s - s0->t_s) / gap);
   return true;
 }
 
@@ -315,24 +330,60 @@ void copy3(const double in[3], double out[3]) {
   out[2] = in[2];
 }
 
-// The datum sets a cycle applies, gathered so that one pass over the harmonics evaluates them all.
-struct CycleSets {
-  const DatumSet* set[kMaxSetsPerCycle];
-  int count;
-  double angles_rad[kMaxSetsPerCycle][kAxisCount];
-
-  // Index of set id in this cycle's list, or -1 when the table lacks it.
-  int add(const CoefficientTable& table, SetId id) {
-    const unsigned i = static_cast<unsigned>(id);
-    if (!bit(table.set_mask, static_cast<int>(i)) || count >= kMaxSetsPerCycle) {
-      return -1;
-    }
-    set[count] = &table.sets[i];
-    return count++;
-  }
-};
+// q turned by a set's correction: the tiny path without testing the angles when the table bounds
+// them (CMP-014: the path the test would choose, so the same bits).
+LFE_HOT_INLINE Quat correctBy(const Quat& q, const double angles_rad[kAxisCount], bool tiny) {
+  return tiny ? math::applyTinyDatumCorrection(q, angles_rad)
+              : math::applyDatumCorrection(q, angles_rad);
+}
 
 }  // namespace
+
+void Compensator::planSets(const CoefficientTable& table, unsigned tiny_sets, unsigned used,
+                           unsigned pair_mask, SetPlan& plan) {
+  plan.id[0] = plan.id[1] = plan.id[2] = plan.id[3] = 0u;  // entries from count on: set 0, unread
+  plan.count = 0;
+  plan.tiny_mask = 0u;
+  plan.pair_idx[0] = plan.pair_idx[1] = plan.pair_idx[2] = -1;
+  plan.mode_idx = -1;
+  plan.ext_idx = -1;
+  plan.calibrated = true;
+  // Entry of set id in the plan, or -1 when the table lacks it.
+  auto add = [&](SetId id) -> int8_t {
+    const unsigned i = static_cast<unsigned>(id);
+    if (!bit(table.set_mask, static_cast<int>(i)) || plan.count >= kMaxSetsPerCycle) {
+      return -1;
+    }
+    const int k = plan.count;
+    plan.id[k] = static_cast<uint8_t>(i);
+    if (bit(tiny_sets, static_cast<int>(i))) {
+      plan.tiny_mask = static_cast<uint8_t>(plan.tiny_mask | (1u << k));
+    }
+    plan.count = static_cast<int8_t>(k + 1);
+    return static_cast<int8_t>(k);
+  };
+  const int ref = static_cast<int>(table.reference);
+  const int used_heads = headCount(used);
+  if (used_heads == 3) {
+    for (int p = 0; p < kPairCount; ++p) {
+      if (bit(pair_mask, p) && p != ref) {
+        plan.pair_idx[p] = add(pairSet(p));
+        plan.calibrated = plan.calibrated && plan.pair_idx[p] >= 0;
+      }
+    }
+    plan.mode_idx = add(SetId::ABC);  // optional residual of the fused datum
+  } else if (used_heads == 2) {
+    const int p = pairOf(used);
+    if (p != ref) {
+      plan.mode_idx = add(pairSet(p));
+      plan.calibrated = plan.mode_idx >= 0;
+    }
+  } else if (used_heads == 1) {
+    plan.mode_idx = add(headSet(headOf(used)));
+    plan.calibrated = plan.mode_idx >= 0;
+  }
+  plan.ext_idx = add(SetId::Ext);
+}
 
 void Compensator::step(double t_s, CycleOutput& out) {
   // Every field 0 (value initialisation), as 16-byte stores of zero rather than a string store.
@@ -419,36 +470,25 @@ void Compensator::step(double t_s, CycleOutput& out) {
     table = &table_;
     out.table_id = table_.table_id;
   }
-  const int ref = has_table_ ? static_cast<int>(table_.reference) : static_cast<int>(Pair::BC);
 
-  // 5. The sets this cycle needs, evaluated in one call over one set of harmonics.
-  CycleSets sets;
-  sets.count = 0;
-  int pair_idx[kPairCount] = {-1, -1, -1};
-  int mode_idx = -1;  // the two-head pair's, single head's or ABC residual set
-  int ext_idx = -1;
-  bool calibrated = true;
-  if (table != nullptr && used != 0u) {
-    if (used_heads == 3) {
-      LFE_UNROLL(3)
-      for (int p = 0; p < kPairCount; ++p) {
-        if (bit(pair_mask, p) && p != ref) {
-          pair_idx[p] = sets.add(*table, pairSet(p));
-          calibrated = calibrated && pair_idx[p] >= 0;
-        }
-      }
-      mode_idx = sets.add(*table, SetId::ABC);  // optional residual of the fused datum
-    } else if (used_heads == 2) {
-      const int p = pairOf(used);
-      if (p != ref) {
-        mode_idx = sets.add(*table, pairSet(p));
-        calibrated = mode_idx >= 0;
-      }
-    } else {
-      mode_idx = sets.add(*table, headSet(headOf(used)));
-      calibrated = mode_idx >= 0;
+  // 5. The sets this cycle needs, evaluated in one call over one set of harmonics: the plan made
+  //    at installation for three heads and three pairs, otherwise made here.
+  SetPlan local_plan;
+  const SetPlan* plan = &abc_plan_;
+  double angles_rad[kMaxSetsPerCycle][kAxisCount];
+  if (table == nullptr || used == 0u) {
+    local_plan = SetPlan{{0, 0, 0, 0}, 0u, 0, {-1, -1, -1}, -1, -1, true};  // nothing applies
+    plan = &local_plan;
+  } else {
+    if (used != 7u || pair_mask != 7u) {
+      planSets(*table, tiny_sets_, used, pair_mask, local_plan);
+      plan = &local_plan;
     }
-    ext_idx = sets.add(*table, SetId::Ext);
+    const DatumSet* set[kMaxSetsPerCycle];
+    LFE_UNROLL(4)
+    for (int k = 0; k < kMaxSetsPerCycle; ++k) {
+      set[k] = &table->sets[plan->id[k] & (kSetCount - 1)];  // entries from count on are not read
+    }
     // Harmonic 1 = (cos u, sin u): one sinCos of the time phase, or the GPS fix's phasor turned
     // to the epoch (no sinCos of u per cycle); the model's harmonics follow from it.
     double cos_u = 1.0;
@@ -458,8 +498,11 @@ void Compensator::step(double t_s, CycleOutput& out) {
     } else {
       propagatePhasor(gps_phase_, t_s - gps_t_s_, cos_u, sin_u);
     }
-    evaluateSetsFromPhasor(cos_u, sin_u, table->harmonics, sets.set, sets.count, sets.angles_rad);
+    model_detail::evaluateSetsHot(cos_u, sin_u, table->harmonics, set, plan->count, angles_rad);
   }
+  const int mode_idx = plan->mode_idx;
+  const int ext_idx = plan->ext_idx;
+  const bool calibrated = plan->calibrated;
 
   // 6. Internal datum: this mode's datum onto the reference datum.
   Quat q_j2000_from_ref = Quat::Identity();
@@ -469,8 +512,8 @@ void Compensator::step(double t_s, CycleOutput& out) {
     // (attitude.hpp alignedSum, the same terms in the same order, accumulated as they are formed
     // so that none goes through an array); the rotations below are unit and the output is
     // normalised once at the end.
-    Quat first = Quat::Identity();
-    double sw = 0.0, sx = 0.0, sy = 0.0, sz = 0.0;
+    detail::QuatLanes first = detail::lanesOf(Quat::Identity());
+    detail::QuatLanes sum = first;
     int n = 0;
     LFE_UNROLL(3)
     for (int p = 0; p < kPairCount; ++p) {
@@ -478,22 +521,22 @@ void Compensator::step(double t_s, CycleOutput& out) {
         continue;
       }
       Quat c = pair[p].q_j2000_from_pair;
-      if (pair_idx[p] >= 0) {
-        const double* a = sets.angles_rad[pair_idx[p]];
-        c = math::applyDatumCorrection(c, a);
+      const int k = plan->pair_idx[p];
+      if (k >= 0) {
+        const double* a = angles_rad[k];
+        c = correctBy(c, a, bit(plan->tiny_mask, k));
         applied[0] += a[0], applied[1] += a[1], applied[2] += a[2];
       }
+      const detail::QuatLanes cl = detail::lanesOf(c);
       if (n == 0) {
-        first = c;
-        sw = c.w(), sx = c.x(), sy = c.y(), sz = c.z();
+        first = cl;
+        sum = cl;
       } else {
-        const double dot = first.w() * c.w() + first.x() * c.x() + first.y() * c.y() + first.z() * c.z();
-        const double sign = dot < 0.0 ? -1.0 : 1.0;
-        sw += sign * c.w(), sx += sign * c.x(), sy += sign * c.y(), sz += sign * c.z();
+        detail::addAligned(first, cl, sum);
       }
       ++n;
     }
-    q_j2000_from_ref = Quat(sw, sx, sy, sz);
+    q_j2000_from_ref = detail::quatOf(sum);
     // Diagnostics: the fused attitude moved by the mean of the pair corrections (first order).
     const double inv_n = 1.0 / static_cast<double>(n);
     out.internal_correction_rad[0] = applied[0] * inv_n;
@@ -506,8 +549,8 @@ void Compensator::step(double t_s, CycleOutput& out) {
     q_j2000_from_ref = singleHeadAttitude(normalise(q_sensor[h]), q_body_from_sensor_[h]);
   }
   if (mode_idx >= 0) {
-    const double* a = sets.angles_rad[mode_idx];
-    q_j2000_from_ref = math::applyDatumCorrection(q_j2000_from_ref, a);
+    const double* a = angles_rad[mode_idx];
+    q_j2000_from_ref = correctBy(q_j2000_from_ref, a, bit(plan->tiny_mask, mode_idx));
     out.internal_correction_rad[0] += a[0];  // three heads: on top of the pairs' mean
     out.internal_correction_rad[1] += a[1];
     out.internal_correction_rad[2] += a[2];
@@ -521,8 +564,8 @@ void Compensator::step(double t_s, CycleOutput& out) {
       flags |= calibrated ? out_flags::kInternalCorrected : out_flags::kModeUncalibrated;
     }
     if (ext_idx >= 0) {
-      q_j2000_from_cam = math::applyDatumCorrection(q_j2000_from_ref, sets.angles_rad[ext_idx]);
-      copy3(sets.angles_rad[ext_idx], out.external_correction_rad);
+      q_j2000_from_cam = correctBy(q_j2000_from_ref, angles_rad[ext_idx], bit(plan->tiny_mask, ext_idx));
+      copy3(angles_rad[ext_idx], out.external_correction_rad);
       flags |= out_flags::kExternalCorrected;
       if (!(wrapTwoPi(u_rad - table_.ext_cover_start_rad) < table_.ext_cover_length_rad)) {
         flags |= out_flags::kExternalOutOfCoverage;

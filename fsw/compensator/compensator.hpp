@@ -105,6 +105,20 @@ class Compensator {
     const Sample* samples() const { return &slot[first]; }
   };
 
+  // The datum sets a cycle of one mode applies, in evaluation order, and where each use finds its
+  // entry (-1: none). Built per cycle, or once per table for the three-head mode (abc_plan_).
+  struct SetPlan {
+    uint8_t id[kMaxSetsPerCycle];  // SetId of entry k
+    uint8_t tiny_mask;             // bit k: entry k's angles always pass math::isTinyDatum
+    int8_t count;
+    int8_t pair_idx[kPairCount];   // three heads: each corrected pair's entry
+    int8_t mode_idx;               // the two-head pair's, single head's or ABC residual entry
+    int8_t ext_idx;                // the reference-to-camera entry
+    bool calibrated;               // every set the mode needs is in the table
+  };
+  static void planSets(const CoefficientTable& table, unsigned tiny_sets, unsigned used,
+                       unsigned pair_mask, SetPlan& plan);
+
   bool alignHead(int head, double t_s, Quat& q_out, bool& extrapolated) const;
   bool phaseAt(double t_s, double& u_rad, uint16_t& flags) const;
 
@@ -115,6 +129,8 @@ class Compensator {
 
   CoefficientTable table_;
   bool has_table_;
+  uint8_t tiny_sets_;  // bit i: set i's angles always pass math::isTinyDatum (angleBoundRad)
+  SetPlan abc_plan_;   // planSets for three heads and three pairs, made when the table is installed
 
   HeadHistory heads_[kHeadCount];
   bool have_gps_;

@@ -40,23 +40,37 @@ constexpr double kTinyDatumAngle_rad = 1.0e-3;
 // Yaw and roll are the two lanes of a GCC vector (lane-wise IEEE: SSE2 on x86-64, the same scalar
 // operations in the same order elsewhere), pitch a scalar. Inline: up to four run every cycle.
 typedef double Lanes2 __attribute__((vector_size(16)));
+typedef long long LaneIndex2 __attribute__((vector_size(16)));
+
+// True when datumRotation takes the short series (ROT-008): one compare for the three angles, the
+// sum of their magnitudes (false for NaN).
+inline bool isTinyDatum(double yaw, double roll, double pitch) {
+  return std::fabs(yaw) + std::fabs(roll) + std::fabs(pitch) <= kTinyDatumAngle_rad;
+}
+
+// The short series of ROT-008: the half-angle sines and cosines of yaw (z), roll (x) and pitch
+// (y), for angles that pass isTinyDatum. Yaw and roll on the two lanes, pitch a scalar.
+LFE_HOT_INLINE void tinyHalfAngles(double yaw, double roll, double pitch, double& sz, double& cz,
+                                   double& sx, double& cx, double& sy, double& cy) {
+  static constexpr Lanes2 kS0 = {0.5, 0.5}, kS1 = {-1.0 / 48.0, -1.0 / 48.0};
+  static constexpr Lanes2 kC0 = {1.0, 1.0}, kC1 = {-0.125, -0.125}, kC2 = {1.0 / 384.0, 1.0 / 384.0};
+  const Lanes2 a = {yaw, roll};
+  const Lanes2 z = a * a;
+  const Lanes2 s = a * (kS0 + z * kS1);
+  const Lanes2 c = kC0 + z * (kC1 + z * kC2);
+  const double zy = pitch * pitch;
+  sy = pitch * (0.5 + zy * (-1.0 / 48.0));
+  cy = 1.0 + zy * (-0.125 + zy * (1.0 / 384.0));
+  sz = s[0], sx = s[1];
+  cz = c[0], cx = c[1];
+}
 
 LFE_HOT_INLINE Quat datumRotation(const double angles_rad[3]) {
   const double yaw = angles_rad[0], roll = angles_rad[1], pitch = angles_rad[2];
   double sz, cz, sx, cx, sy, cy;  // half-angle sines and cosines: yaw (z), roll (x), pitch (y)
   // One compare for the three: the sum of the magnitudes (false for NaN).
-  if (std::fabs(yaw) + std::fabs(roll) + std::fabs(pitch) <= kTinyDatumAngle_rad) {
-    static constexpr Lanes2 kS0 = {0.5, 0.5}, kS1 = {-1.0 / 48.0, -1.0 / 48.0};
-    static constexpr Lanes2 kC0 = {1.0, 1.0}, kC1 = {-0.125, -0.125}, kC2 = {1.0 / 384.0, 1.0 / 384.0};
-    const Lanes2 a = {yaw, roll};
-    const Lanes2 z = a * a;
-    const Lanes2 s = a * (kS0 + z * kS1);
-    const Lanes2 c = kC0 + z * (kC1 + z * kC2);
-    const double zy = pitch * pitch;
-    sy = pitch * (0.5 + zy * (-1.0 / 48.0));
-    cy = 1.0 + zy * (-0.125 + zy * (1.0 / 384.0));
-    sz = s[0], sx = s[1];
-    cz = c[0], cx = c[1];
+  if (isTinyDatum(yaw, roll, pitch)) {
+    tinyHalfAngles(yaw, roll, pitch, sz, cz, sx, cx, sy, cy);
   } else {
     const double hz = 0.5 * yaw, hx = 0.5 * roll, hy = 0.5 * pitch;
     if (std::fabs(hz) <= kSmallAngleMax_rad && std::fabs(hx) <= kSmallAngleMax_rad &&
@@ -94,13 +108,54 @@ LFE_HOT_INLINE Quat datumRotation(const double angles_rad[3]) {
 // series Delta_source->target (seed 2.2: R = (R_target)^T R_source).
 void datumAngles(const Mat3& R_target_from_source, double angles_rad[3]);
 
-// q_j2000_from_target = q_j2000_from_source * conj(q_target_from_source(angles)).
-// Written out: Eigen's product a * b (Quaternion.h quat_product, the generic path under
-// EIGEN_DONT_VECTORIZE) with b = conj(d), term for term in Eigen's order, so the result is bit for
-// bit that of the Eigen expression (ROT-005); inline with the rotation, so that nothing goes
-// through memory.
+// q_j2000_from_target = q_j2000_from_source * conj(q_target_from_source(angles)) (ROT-005).
+// With R = qz qx qy, conj(R) = conj(qy) conj(qx) conj(qz): the source attitude is turned back by
+// pitch, then roll, then yaw. For the per-cycle angles (isTinyDatum) each turn q * (c - s e_k),
+// e_k the unit quaternion of axis k, is written out on the two lanes (x, y), (z, w) of Eigen's
+// storage order (no quaternion product, no datumRotation):
+//   pitch (y): (x, y) c + (z, w) (s, -s),  (z, w) c - (x, y) (s, -s)
+//   roll  (x): (x, y) c - (w, z) s,        (z, w) c + (y, x) s
+//   yaw   (z): (x, y) c + (y, x) (-s, s),  (z, w) c + (w, z) (-s, s)
+// 12 lane products and 6 lane sums instead of datumRotation's 16 and 4 and the product's 16 and 12
+// (ROT-010: within a few ulp of the product form, docs/design/math.md): applyTinyDatumCorrection,
+// for angles known to pass isTinyDatum (the caller's precondition; the cycle knows it per datum set
+// from the table, model/fourier.hpp angleBoundRad, CMP-014). Larger angles take datumRotation and Eigen's product
+// written out (term for term in Eigen's order, signs of the
+// conjugate moved into the operations, so bit for bit Eigen's q * conj(d)).
+LFE_HOT_INLINE Quat applyTinyDatumCorrection(const Quat& q_j2000_from_source,
+                                             const double angles_rad[3]) {
+  const double yaw = angles_rad[0], roll = angles_rad[1], pitch = angles_rad[2];
+  double sz, cz, sx, cx, sy, cy;
+  tinyHalfAngles(yaw, roll, pitch, sz, cz, sx, cx, sy, cy);
+  const LaneIndex2 swap = {1, 0};
+  Lanes2 xy = {q_j2000_from_source.x(), q_j2000_from_source.y()};
+  Lanes2 zw = {q_j2000_from_source.z(), q_j2000_from_source.w()};
+  {
+    const Lanes2 c = {cy, cy}, s = {sy, -sy};
+    const Lanes2 nxy = xy * c + zw * s;
+    zw = zw * c - xy * s;
+    xy = nxy;
+  }
+  {
+    const Lanes2 c = {cx, cx}, s = {sx, sx};
+    const Lanes2 nxy = xy * c - __builtin_shuffle(zw, swap) * s;
+    zw = zw * c + __builtin_shuffle(xy, swap) * s;
+    xy = nxy;
+  }
+  {
+    const Lanes2 c = {cz, cz}, s = {-sz, sz};
+    xy = xy * c + __builtin_shuffle(xy, swap) * s;
+    zw = zw * c + __builtin_shuffle(zw, swap) * s;
+  }
+  return Quat(zw[1], xy[0], xy[1], zw[0]);
+}
+
+// The same for any angles: the tiny path when isTinyDatum holds, otherwise the general one.
 LFE_HOT_INLINE Quat applyDatumCorrection(const Quat& q_j2000_from_source,
                                          const double angles_rad[3]) {
+  if (isTinyDatum(angles_rad[0], angles_rad[1], angles_rad[2])) {
+    return applyTinyDatumCorrection(q_j2000_from_source, angles_rad);
+  }
   const Quat d = datumRotation(angles_rad);
   const double aw = q_j2000_from_source.w(), ax = q_j2000_from_source.x();
   const double ay = q_j2000_from_source.y(), az = q_j2000_from_source.z();

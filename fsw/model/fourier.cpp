@@ -2,6 +2,9 @@
 // evaluated for up to four datum sets per cycle, so it is kept free of Eigen and of branches
 // inside the sums.
 #include "model/fourier.hpp"
+#include "model/fourier_lanes.hpp"
+
+#include <cmath>
 
 #include "common/hot.hpp"
 #include "math/trig.hpp"
@@ -84,71 +87,50 @@ void computeHarmonicsFromPhasor(double c1, double s1, int m, Harmonics& h) {
 
 namespace {
 
-// Two running sums per axis, the odd-indexed and the even-indexed harmonics, as the two lanes of a
-// GCC vector (vector_size(16): two doubles). Vector extensions are lane-wise IEEE arithmetic:
-// on x86-64 they become SSE2 instructions, on targets without double SIMD (Cortex-M7, PowerPC
-// e500/750) GCC lowers them to the same scalar operations in the same order, so every target
-// rounds identically. The summation order is fixed here in the source:
-//   angle = a0 + (sum over n = 1, 3, 5, ... + sum over n = 2, 4, 6, ...)
-typedef double Lanes __attribute__((vector_size(16)));
+using namespace model_detail;
 
-__attribute__((always_inline)) inline Lanes load2(const double* p) {
-  Lanes v;
-  __builtin_memcpy(&v, p, sizeof v);  // unaligned load of p[0], p[1]
-  return v;
-}
-
-// Two table coefficients (binary32, format v2) widened to double: exact, so the sums below are
-// the double sums of the table's numbers, as before the format change. (Measured with callgrind:
-// __builtin_convertvector of a two-float vector costs more here than the two conversions.)
-__attribute__((always_inline)) inline Lanes load2(const Coefficient* p) {
-  const Lanes v = {static_cast<double>(p[0]), static_cast<double>(p[1])};
-  return v;
-}
-
-__attribute__((always_inline)) inline double wide(Coefficient c) { return static_cast<double>(c); }
-
-// Inline: with m = kMaxHarmonics known at the call, the harmonic loop is unrolled.
-LFE_HOT_INLINE void evaluateOne(const DatumSet& set, const Harmonics& h, int m,
-                                double out_rad[kAxisCount]) {
-  const AxisCoefficients& y = set.axis[0];
-  const AxisCoefficients& r = set.axis[1];
-  const AxisCoefficients& p = set.axis[2];
-  Lanes acc_y = {0.0, 0.0}, acc_r = {0.0, 0.0}, acc_p = {0.0, 0.0};
-  int n = 0;
-LFE_UNROLL(4)
-  for (; n + 1 < m; n += 2) {
-    const Lanes c = load2(&h.cos_nu[n]);
-    const Lanes s = load2(&h.sin_nu[n]);
-    acc_y += load2(&y.a_arcsec[n]) * c + load2(&y.b_arcsec[n]) * s;
-    acc_r += load2(&r.a_arcsec[n]) * c + load2(&r.b_arcsec[n]) * s;
-    acc_p += load2(&p.a_arcsec[n]) * c + load2(&p.b_arcsec[n]) * s;
+// A set with m < 8 harmonics: the coefficients below m copied into zero-filled lanes (those above
+// m are not read), then the same sums (the zero lanes add exact zeros: the same bits as the full
+// evaluation of a table whose coefficients above m are 0).
+void evaluatePartial(const DatumSet& set, int m, const Lanes4& h, double out_rad[kAxisCount]) {
+  F4 lanes[kAxisCount];
+  for (int axis = 0; axis < kAxisCount; ++axis) {
+    const AxisCoefficients& x = set.axis[axis];
+    Coefficient a[kMaxHarmonics] = {};
+    Coefficient b[kMaxHarmonics] = {};
+    for (int n = 0; n < m && n < kMaxHarmonics; ++n) {
+      a[n] = x.a_arcsec[n];
+      b[n] = x.b_arcsec[n];
+    }
+    lanes[axis] = axisLanes(load4(&a[0]), load4(&a[4]), load4(&b[0]), load4(&b[4]), h);
   }
-  if (n < m) {  // odd M: the last harmonic joins lane 0
-    acc_y[0] += wide(y.a_arcsec[n]) * h.cos_nu[n] + wide(y.b_arcsec[n]) * h.sin_nu[n];
-    acc_r[0] += wide(r.a_arcsec[n]) * h.cos_nu[n] + wide(r.b_arcsec[n]) * h.sin_nu[n];
-    acc_p[0] += wide(p.a_arcsec[n]) * h.cos_nu[n] + wide(p.b_arcsec[n]) * h.sin_nu[n];
-  }
-  out_rad[0] = (wide(y.a0_arcsec) + (acc_y[0] + acc_y[1])) * kRadPerArcsec;
-  out_rad[1] = (wide(r.a0_arcsec) + (acc_r[0] + acc_r[1])) * kRadPerArcsec;
-  out_rad[2] = (wide(p.a0_arcsec) + (acc_p[0] + acc_p[1])) * kRadPerArcsec;
+  finish(lanes[0], lanes[1], lanes[2], set, out_rad);
 }
 
-// evaluateSets, inline in both entry points.
-LFE_HOT_INLINE void evaluateAll(const DatumSet* const* sets, int count, const Harmonics& h,
+// Harmonics (double, n = 1..8 at index 0..7) to binary32 lanes, one rounding each; entries from m
+// on are taken as 0 whatever the arrays hold.
+__attribute__((always_inline)) inline void toLanes(const double* cos_nu, const double* sin_nu,
+                                                   int m, Lanes4& out) {
+  for (int g = 0; g < 2; ++g) {
+    for (int l = 0; l < 4; ++l) {
+      const int n = 4 * g + l;
+      out.c[g][l] = n < m ? static_cast<float>(cos_nu[n]) : 0.0f;
+      out.s[g][l] = n < m ? static_cast<float>(sin_nu[n]) : 0.0f;
+    }
+  }
+}
+
+// Every set of the cycle over one Lanes4.
+LFE_HOT_INLINE void evaluateAll(const DatumSet* const* sets, int count, int m, const Lanes4& h,
                                 double (*angles_rad)[kAxisCount]) {
-  if (count < 0 || count > kMaxSetsPerCycle) {
-    return;  // more than a cycle can need: nothing is evaluated
-  }
-  const int m = clampHarmonics(h.m);
-  if (m == kMaxHarmonics) {  // the flight tables' M: the same sums, with the loop unrolled
+  if (m == kMaxHarmonics) {
     for (int k = 0; k < count; ++k) {
-      evaluateOne(*sets[k], h, kMaxHarmonics, angles_rad[k]);
+      evaluateFull(*sets[k], h, angles_rad[k]);
     }
     return;
   }
   for (int k = 0; k < count; ++k) {
-    evaluateOne(*sets[k], h, m, angles_rad[k]);
+    evaluatePartial(*sets[k], m, h, angles_rad[k]);
   }
 }
 
@@ -156,68 +138,50 @@ LFE_HOT_INLINE void evaluateAll(const DatumSet* const* sets, int count, const Ha
 
 void evaluateSets(const DatumSet* const* sets, int count, const Harmonics& h,
                   double (*angles_rad)[kAxisCount]) {
-  evaluateAll(sets, count, h, angles_rad);
-}
-
-namespace {
-
-// evaluateOne for M = kMaxHarmonics with the harmonics as the lane pairs the sums load,
-// c[j] = (cos_nu[2j], cos_nu[2j + 1]) and s[j] = (sin_nu[2j], sin_nu[2j + 1]): the same products
-// and sums in the same order, so the same bits; the yaw and roll sums are finished on two lanes
-// (lane 0 yaw, lane 1 roll: each lane a0 + (S_odd + S_even), as evaluateOne's scalars).
-LFE_HOT_INLINE void evaluateOneFull(const DatumSet& set, const Lanes* c, const Lanes* s,
-                                    double out_rad[kAxisCount]) {
-  const AxisCoefficients& y = set.axis[0];
-  const AxisCoefficients& r = set.axis[1];
-  const AxisCoefficients& p = set.axis[2];
-  Lanes acc_y = {0.0, 0.0}, acc_r = {0.0, 0.0}, acc_p = {0.0, 0.0};
-LFE_UNROLL(4)
-  for (int j = 0; j < kMaxHarmonics / 2; ++j) {
-    const int n = 2 * j;
-    acc_y += load2(&y.a_arcsec[n]) * c[j] + load2(&y.b_arcsec[n]) * s[j];
-    acc_r += load2(&r.a_arcsec[n]) * c[j] + load2(&r.b_arcsec[n]) * s[j];
-    acc_p += load2(&p.a_arcsec[n]) * c[j] + load2(&p.b_arcsec[n]) * s[j];
+  if (count < 0 || count > kMaxSetsPerCycle) {
+    return;  // more than a cycle can need: nothing is evaluated
   }
-  const Lanes odd = {acc_y[0], acc_r[0]}, even = {acc_y[1], acc_r[1]};
-  const Lanes a0 = {wide(y.a0_arcsec), wide(r.a0_arcsec)};
-  const Lanes k = {kRadPerArcsec, kRadPerArcsec};
-  const Lanes yr = (a0 + (odd + even)) * k;
-  out_rad[0] = yr[0];
-  out_rad[1] = yr[1];
-  out_rad[2] = (wide(p.a0_arcsec) + (acc_p[0] + acc_p[1])) * kRadPerArcsec;
+  const int m = clampHarmonics(h.m);
+  Lanes4 lanes;
+  toLanes(h.cos_nu, h.sin_nu, m, lanes);
+  evaluateAll(sets, count, m, lanes, angles_rad);
 }
 
-}  // namespace
+double angleBoundRad(const DatumSet& set, int m) {
+  const int mm = clampHarmonics(m);
+  double sum = 0.0;
+  for (int axis = 0; axis < kAxisCount; ++axis) {
+    const AxisCoefficients& x = set.axis[axis];
+    sum += std::fabs(wide(x.a0_arcsec));
+    for (int n = 0; n < mm; ++n) {
+      sum += std::fabs(wide(x.a_arcsec[n])) + std::fabs(wide(x.b_arcsec[n]));
+    }
+  }
+  return sum * kRadPerArcsec * (1.0 + 1e-6);
+}
 
 void evaluateSetsFromPhasor(double c1, double s1, int m, const DatumSet* const* sets, int count,
                             double (*angles_rad)[kAxisCount]) {
-  if (clampHarmonics(m) == kMaxHarmonics && count >= 0 && count <= kMaxSetsPerCycle) {
-    // The flight tables' M: harmonicsFromPhasor's recurrence, its (cos nu, sin nu) vectors
-    // regrouped into the pairs the sums load, without a pass through a Harmonics array.
-    typedef double Pair2 __attribute__((vector_size(16)));
-    const Pair2 rot_c = {c1, c1};
-    const Pair2 rot_s = {-s1, s1};
-    Pair2 z[kMaxHarmonics];
-    z[0] = Pair2{c1, s1};
-LFE_UNROLL(8)
-    for (int n = 1; n < kMaxHarmonics; ++n) {
-      const Pair2 swapped = {z[n - 1][1], z[n - 1][0]};
-      z[n] = z[n - 1] * rot_c + swapped * rot_s;
-    }
-    Lanes c[kMaxHarmonics / 2], s[kMaxHarmonics / 2];
-LFE_UNROLL(4)
-    for (int j = 0; j < kMaxHarmonics / 2; ++j) {
-      c[j] = Lanes{z[2 * j][0], z[2 * j + 1][0]};
-      s[j] = Lanes{z[2 * j][1], z[2 * j + 1][1]};
-    }
-    for (int k = 0; k < count; ++k) {
-      evaluateOneFull(*sets[k], c, s, angles_rad[k]);
-    }
+  model_detail::evaluateSetsHot(c1, s1, m, sets, count, angles_rad);
+}
+
+namespace model_detail {
+
+void evaluateSetsFromPhasorAnyM(double c1, double s1, int m, const DatumSet* const* sets,
+                                int count, double (*angles_rad)[kAxisCount]) {
+  if (count < 0 || count > kMaxSetsPerCycle) {
+    return;
+  }
+  if (clampHarmonics(m) == kMaxHarmonics) {
+    Lanes4 lanes;
+    harmonicLanes8(c1, s1, lanes);
+    evaluateAll(sets, count, kMaxHarmonics, lanes, angles_rad);
     return;
   }
   Harmonics h;  // local, not handed out: the compiler keeps what it can in registers
   harmonicsFromPhasor(c1, s1, m, h);
-  evaluateAll(sets, count, h, angles_rad);
+  evaluateSets(sets, count, h, angles_rad);
 }
 
+}  // namespace model_detail
 }  // namespace lfe

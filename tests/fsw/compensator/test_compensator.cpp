@@ -1,6 +1,7 @@
 // Compensator cycle (docs/design/compensator.md, CMP-xxx). Inputs are built by hand from
 // Eigen/libm truth; expected outputs are computed independently of the compensator's own path.
 #include <cmath>
+#include <cstring>
 
 #include "attitude/attitude.hpp"
 #include "compensator/compensator.hpp"
@@ -187,6 +188,41 @@ TEST(Compensator, CorrectionsApplied) {
   CHECK(o.mode == lfe::Mode::ABC);
   CHECK(o.flags & lfe::out_flags::kModeUncalibrated);
   CHECK_FALSE(o.flags & lfe::out_flags::kInternalCorrected);
+}
+
+// CMP-014: a set whose angles the table bounds within kTinyDatumAngle_rad takes the tiny correction
+// without a test of its angles: the same bits as a set that cannot be bounded so and is tested
+// each cycle. Expected value: the same cycle with a second table whose sets add a 600" sine term
+// (bound 3e-3 rad, so tested per cycle) that is exactly 0 at the epoch's phase u = 0 (sin 0 = 0),
+// so both tables give the same angles; and CMP-004's truth to 1e-6".
+TEST(Compensator, BoundedSetsSkipTheTest) {
+  lfe::CoefficientTable t = constTable(lfe::SetId::AB, 12.0, -8.0, 5.0);
+  t.harmonics = 1;
+  t.set_mask = static_cast<uint8_t>(t.set_mask | (1u << static_cast<unsigned>(lfe::SetId::AC)) |
+                                    (1u << static_cast<unsigned>(lfe::SetId::Ext)));
+  t.sets[static_cast<int>(lfe::SetId::AC)].axis[2].a0_arcsec = -7.0f;
+  t.sets[static_cast<int>(lfe::SetId::Ext)].axis[0].a0_arcsec = 20.0f;
+  lfe::CoefficientTable wide = t;
+  for (lfe::SetId id : {lfe::SetId::AB, lfe::SetId::AC, lfe::SetId::Ext}) {
+    wide.sets[static_cast<int>(id)].axis[1].b_arcsec[0] = 600.0f;
+  }
+  const double epoch = kT0;  // t0: u = 0
+  lfe::CycleOutput o[2];
+  for (int k = 0; k < 2; ++k) {
+    Rig r;
+    install(r.comp, k == 0 ? t : wide);
+    r.feedAll(kT0 - 2.0, kT0 + 0.3, 7u);
+    r.comp.step(epoch, o[k]);
+    CHECK(o[k].mode == lfe::Mode::ABC);
+    CHECK(o[k].flags & lfe::out_flags::kInternalCorrected);
+    CHECK(o[k].flags & lfe::out_flags::kExternalCorrected);
+  }
+  CHECK(std::memcmp(&o[0].q_j2000_from_cam, &o[1].q_j2000_from_cam, sizeof o[0].q_j2000_from_cam) == 0);
+  CHECK(std::memcmp(o[0].internal_correction_rad, o[1].internal_correction_rad,
+                    sizeof o[0].internal_correction_rad) == 0);
+  // The fused datum moves by the mean of the AB and AC corrections (BC, the reference, by 0).
+  DOUBLES_EQUAL((12.0 + 0.0 + 0.0) / 3.0 * kArcsec, o[0].internal_correction_rad[0], 1e-18);
+  DOUBLES_EQUAL((5.0 - 7.0) / 3.0 * kArcsec, o[0].internal_correction_rad[2], 1e-18);
 }
 
 // CMP-005: outside the validity window, or without a phase, no correction is applied, flagged.

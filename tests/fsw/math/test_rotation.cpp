@@ -89,10 +89,53 @@ TEST(Rotation, CorrectionComposition) {
   for (int i = 0; i < 2000; ++i) {
     const Quat q = Quat(n(rng), n(rng), n(rng), n(rng)).normalized();
     const double b[3] = {angle(rng), angle(rng), angle(rng)};
+    if (lfe::math::isTinyDatum(b[0], b[1], b[2])) continue;  // the turns of ROT-010
     const Quat got = lfe::math::applyDatumCorrection(q, b);
     const Quat want = q * lfe::math::datumRotation(b).conjugate();
     CHECK(std::memcmp(got.coeffs().data(), want.coeffs().data(), 4 * sizeof(double)) == 0);
   }
+}
+
+// ROT-010: for angles that pass isTinyDatum the correction is the three sparse turns
+// (applyTinyDatumCorrection, which applyDatumCorrection then returns bit for bit), within 4 ulp of
+// 1 (8.9e-16) per component of Eigen's q * conj(datumRotation(angles)) of the same short series;
+// just outside the range the general path returns Eigen's product bit for bit.
+TEST(Rotation, TinyCorrectionTurns) {
+  std::mt19937_64 rng(17);
+  std::normal_distribution<double> n(0, 1);
+  std::uniform_real_distribution<double> share(0.0, 1.0);
+  double worst = 0.0;
+  const int cases = 20000;
+  for (int i = 0; i < cases; ++i) {
+    const Quat q = Quat(n(rng), n(rng), n(rng), n(rng)).normalized();
+    // |yaw| + |roll| + |pitch| up to the limit, split at random, random signs.
+    const double total = lfe::math::kTinyDatumAngle_rad * share(rng);
+    const double f0 = share(rng), f1 = share(rng) * (1.0 - f0);
+    double a[3] = {total * f0, total * f1, total * (1.0 - f0 - f1)};
+    for (double& v : a) v = share(rng) < 0.5 ? -v : v;
+    if (!lfe::math::isTinyDatum(a[0], a[1], a[2])) continue;  // the sum rounded up past it
+    const Quat tiny = lfe::math::applyTinyDatumCorrection(q, a);
+    const Quat any = lfe::math::applyDatumCorrection(q, a);
+    CHECK(std::memcmp(tiny.coeffs().data(), any.coeffs().data(), 4 * sizeof(double)) == 0);
+    const Quat want = q * lfe::math::datumRotation(a).conjugate();
+    worst = std::fmax(worst, (tiny.coeffs() - want.coeffs()).cwiseAbs().maxCoeff());
+  }
+  std::printf("\nROT-010 tiny correction turns vs Eigen's product, %d cases: max %.3g\n", cases, worst);
+  CHECK(worst <= 4.0 * 2.220446049250313e-16);
+  // By hand: a pure pitch p turns q = 1 to conj(qy(p)) = (cos p/2, 0, -sin p/2, 0).
+  const double p[3] = {0.0, 0.0, 4e-4};
+  const Quat r = lfe::math::applyTinyDatumCorrection(Quat::Identity(), p);
+  DOUBLES_EQUAL(std::cos(2e-4), r.w(), 1e-16);
+  DOUBLES_EQUAL(-std::sin(2e-4), r.y(), 1e-19);
+  DOUBLES_EQUAL(0.0, r.x(), 0.0);
+  DOUBLES_EQUAL(0.0, r.z(), 0.0);
+  // Just outside: the general path, bit for bit Eigen's product.
+  const double out[3] = {6e-4, -3e-4, 1.5e-4};
+  CHECK(!lfe::math::isTinyDatum(out[0], out[1], out[2]));
+  const Quat q = Quat(0.3, -0.5, 0.7, 0.1).normalized();
+  const Quat got = lfe::math::applyDatumCorrection(q, out);
+  const Quat want = q * lfe::math::datumRotation(out).conjugate();
+  CHECK(std::memcmp(got.coeffs().data(), want.coeffs().data(), 4 * sizeof(double)) == 0);
 }
 
 // ROT-006: boresightOf is the third column of R(q); angleBetween against Eigen's angularDistance.
