@@ -107,7 +107,7 @@ Compensator::Compensator()
       table_(),
       has_table_(false),
       tiny_sets_(0u),
-      abc_plan_(),
+      abc_plan_(emptyPlan()),
       heads_(),
       have_gps_(false),
       gps_t_s_(0.0),
@@ -171,10 +171,12 @@ TableStatus Compensator::installTable(const uint8_t* image, size_t length) {
     // so that the cycle need not test the angles.
     tiny_sets_ = 0u;
     for (int i = 0; has_table_ && i < kSetCount; ++i) {
-      if (angleBoundRad(table_.sets[i], table_.harmonics) <= math::kTinyDatumAngle_rad) {
+      if (bit(table_.set_mask, i) &&
+          angleBoundRad(table_.sets[i], table_.harmonics) <= math::kTinyDatumAngle_rad) {
         tiny_sets_ = static_cast<uint8_t>(tiny_sets_ | (1u << i));
       }
     }
+    abc_plan_ = emptyPlan();
     if (has_table_) {
       planSets(table_, tiny_sets_, 7u, 7u, abc_plan_);
     }
@@ -339,15 +341,13 @@ LFE_HOT_INLINE Quat correctBy(const Quat& q, const double angles_rad[kAxisCount]
 
 }  // namespace
 
+Compensator::SetPlan Compensator::emptyPlan() {
+  return SetPlan{{0u, 0u, 0u, 0u}, 0u, 0, {-1, -1, -1}, -1, -1, true};  // ids from count on: unread
+}
+
 void Compensator::planSets(const CoefficientTable& table, unsigned tiny_sets, unsigned used,
                            unsigned pair_mask, SetPlan& plan) {
-  plan.id[0] = plan.id[1] = plan.id[2] = plan.id[3] = 0u;  // entries from count on: set 0, unread
-  plan.count = 0;
-  plan.tiny_mask = 0u;
-  plan.pair_idx[0] = plan.pair_idx[1] = plan.pair_idx[2] = -1;
-  plan.mode_idx = -1;
-  plan.ext_idx = -1;
-  plan.calibrated = true;
+  plan = emptyPlan();
   // Entry of set id in the plan, or -1 when the table lacks it.
   auto add = [&](SetId id) -> int8_t {
     const unsigned i = static_cast<unsigned>(id);
@@ -477,7 +477,7 @@ void Compensator::step(double t_s, CycleOutput& out) {
   const SetPlan* plan = &abc_plan_;
   double angles_rad[kMaxSetsPerCycle][kAxisCount];
   if (table == nullptr || used == 0u) {
-    local_plan = SetPlan{{0, 0, 0, 0}, 0u, 0, {-1, -1, -1}, -1, -1, true};  // nothing applies
+    local_plan = emptyPlan();
     plan = &local_plan;
   } else {
     if (used != 7u || pair_mask != 7u) {

@@ -68,6 +68,9 @@ class Compensator {
   // failure. No decoded copy on the stack (TBL-015).
   TableStatus installTable(const uint8_t* image, size_t length);
   bool hasTable() const { return has_table_; }
+  // Bit i: set i of the installed table is bounded within math::kTinyDatumAngle_rad
+  // (angleBoundRad, MDL-008), so the cycle corrects by it without testing its angles (CMP-014).
+  uint8_t tinySetMask() const { return tiny_sets_; }
   const CoefficientTable& table() const { return table_; }
 
   // Inputs. Both return the reason (None = accepted) and count it.
@@ -116,6 +119,7 @@ class Compensator {
     int8_t ext_idx;                // the reference-to-camera entry
     bool calibrated;               // every set the mode needs is in the table
   };
+  static SetPlan emptyPlan();  // nothing applies: no entries, every index -1, calibrated
   static void planSets(const CoefficientTable& table, unsigned tiny_sets, unsigned used,
                        unsigned pair_mask, SetPlan& plan);
 

@@ -192,18 +192,20 @@ TEST(Compensator, CorrectionsApplied) {
 
 // CMP-014: a set whose angles the table bounds within kTinyDatumAngle_rad takes the tiny correction
 // without a test of its angles: the same bits as a set that cannot be bounded so and is tested
-// each cycle. Expected value: the same cycle with a second table whose sets add a 600" sine term
+// each cycle. Expected values: the same cycle with a second table whose sets add a 600" sine term
 // (bound 3e-3 rad, so tested per cycle) that is exactly 0 at the epoch's phase u = 0 (sin 0 = 0),
-// so both tables give the same angles; and CMP-004's truth to 1e-6".
+// so both tables give the same angles; the bounds by hand (25", 7" and 20" against 206"); and a
+// compensator given only the last table, against one that had others (and a refused image) first.
 TEST(Compensator, BoundedSetsSkipTheTest) {
-  lfe::CoefficientTable t = constTable(lfe::SetId::AB, 12.0, -8.0, 5.0);
+  using lfe::SetId;
+  const auto bitOf = [](SetId id) { return static_cast<unsigned>(1u << static_cast<unsigned>(id)); };
+  lfe::CoefficientTable t = constTable(SetId::AB, 12.0, -8.0, 5.0);
   t.harmonics = 1;
-  t.set_mask = static_cast<uint8_t>(t.set_mask | (1u << static_cast<unsigned>(lfe::SetId::AC)) |
-                                    (1u << static_cast<unsigned>(lfe::SetId::Ext)));
-  t.sets[static_cast<int>(lfe::SetId::AC)].axis[2].a0_arcsec = -7.0f;
-  t.sets[static_cast<int>(lfe::SetId::Ext)].axis[0].a0_arcsec = 20.0f;
+  t.set_mask = static_cast<uint8_t>(t.set_mask | bitOf(SetId::AC) | bitOf(SetId::Ext));
+  t.sets[static_cast<int>(SetId::AC)].axis[2].a0_arcsec = -7.0f;
+  t.sets[static_cast<int>(SetId::Ext)].axis[0].a0_arcsec = 20.0f;
   lfe::CoefficientTable wide = t;
-  for (lfe::SetId id : {lfe::SetId::AB, lfe::SetId::AC, lfe::SetId::Ext}) {
+  for (SetId id : {SetId::AB, SetId::AC, SetId::Ext}) {
     wide.sets[static_cast<int>(id)].axis[1].b_arcsec[0] = 600.0f;
   }
   const double epoch = kT0;  // t0: u = 0
@@ -211,18 +213,48 @@ TEST(Compensator, BoundedSetsSkipTheTest) {
   for (int k = 0; k < 2; ++k) {
     Rig r;
     install(r.comp, k == 0 ? t : wide);
+    // Only the table's own sets, and only those within 206": all three, then none.
+    CHECK_EQUAL(k == 0 ? (bitOf(SetId::AB) | bitOf(SetId::AC) | bitOf(SetId::Ext)) : 0u,
+                static_cast<unsigned>(r.comp.tinySetMask()));
     r.feedAll(kT0 - 2.0, kT0 + 0.3, 7u);
     r.comp.step(epoch, o[k]);
     CHECK(o[k].mode == lfe::Mode::ABC);
     CHECK(o[k].flags & lfe::out_flags::kInternalCorrected);
     CHECK(o[k].flags & lfe::out_flags::kExternalCorrected);
   }
-  CHECK(std::memcmp(&o[0].q_j2000_from_cam, &o[1].q_j2000_from_cam, sizeof o[0].q_j2000_from_cam) == 0);
-  CHECK(std::memcmp(o[0].internal_correction_rad, o[1].internal_correction_rad,
-                    sizeof o[0].internal_correction_rad) == 0);
+  CHECK(std::memcmp(&o[0], &o[1], sizeof o[0]) == 0);
   // The fused datum moves by the mean of the AB and AC corrections (BC, the reference, by 0).
   DOUBLES_EQUAL((12.0 + 0.0 + 0.0) / 3.0 * kArcsec, o[0].internal_correction_rad[0], 1e-18);
   DOUBLES_EQUAL((5.0 - 7.0) / 3.0 * kArcsec, o[0].internal_correction_rad[2], 1e-18);
+
+  // Re-installation: the mask and the three-head plan follow the table. A second table with
+  // another reference (AC: sets AB and BC, no Ext) after `wide`, then a refused image (bad CRC),
+  // must leave the compensator as one that only ever had the second table.
+  lfe::CoefficientTable other = constTable(SetId::AB, -4.0, 3.0, 9.0);
+  other.reference = lfe::Pair::AC;
+  other.set_mask = static_cast<uint8_t>(bitOf(SetId::AB) | bitOf(SetId::BC));
+  other.sets[static_cast<int>(SetId::BC)].axis[0].a0_arcsec = 250.0f;  // 250" > 206": tested
+  lfe::CycleOutput again[2];
+  for (int k = 0; k < 2; ++k) {
+    Rig r;
+    if (k == 1) install(r.comp, wide);
+    install(r.comp, other);
+    if (k == 1) {
+      uint8_t img[lfe::kMaxTableImageSize];
+      const size_t n = lfe::encodeTable(t, img, sizeof img);
+      img[n - 1] = static_cast<uint8_t>(img[n - 1] ^ 0x01u);
+      CHECK(r.comp.installTable(img, n) != lfe::TableStatus::Ok);
+    }
+    CHECK_EQUAL(bitOf(SetId::AB), static_cast<unsigned>(r.comp.tinySetMask()));
+    r.feedAll(kT0 - 2.0, kT0 + 0.3, 7u);
+    r.comp.step(epoch + 0.05, again[k]);
+    CHECK(again[k].mode == lfe::Mode::ABC);
+    CHECK(again[k].flags & lfe::out_flags::kInternalCorrected);
+    CHECK_FALSE(again[k].flags & lfe::out_flags::kExternalCorrected);
+  }
+  CHECK(std::memcmp(&again[0], &again[1], sizeof again[0]) == 0);
+  // Reference AC: the AB and BC pairs corrected, AC not: yaw (-4 + 250) / 3.
+  DOUBLES_EQUAL((-4.0 + 250.0) / 3.0 * kArcsec, again[0].internal_correction_rad[0], 1e-17);
 }
 
 // CMP-005: outside the validity window, or without a phase, no correction is applied, flagged.

@@ -32,11 +32,13 @@ bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 // MDL-002 bound on the recurrence: |cos(n u) - cos_nu[n-1]| and |sin ...| <= n * this.
 constexpr double kHarmonicErrorPerOrder = 5.0e-16;
 // MDL-004 bound: |model - direct| <= this * (|a0| + sum |a_n| + |b_n|). The sums run in binary32
-// (unit roundoff 2^-24): each term a c carries the rounding of c to binary32 and of the product,
-// and the four additions of a lane and the two of the reduction each add at most 2^-24 of the sum
-// of |terms|, so 2 + 5 = 7 units of 2^-24 (the double recurrence and the double a0 + S, times
-// kRadPerArcsec, add ~1e-15). Derived, not measured: the measurement is printed below.
-constexpr double kModelRelativeBound = 7.0 / 16777216.0 + 1.0e-15;
+// (unit roundoff 2^-24): each term a c carries the rounding of c to binary32 and of the product
+// (2 units), and each of the five additions on its way into the axis sum (three in its lane, two
+// in the reduction) adds at most 2^-24 of the sum of |terms|: 7 units of 2^-24 to first order.
+// The second-order terms (below 49 x 2^-48 = 1.7e-13), the double recurrence (MDL-002, <= 4e-15)
+// and the double a0 + S and conversion (~2e-16) are covered by the 1e-12. Derived, not measured:
+// the measurement is printed below.
+constexpr double kModelRelativeBound = 7.0 / 16777216.0 + 1.0e-12;
 
 DatumSet randomSet(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> offset(-40.0, 40.0);     // [arcsec] seed Figs 7-9
@@ -124,7 +126,9 @@ TEST(Fourier, AngleBoundHolds) {
       }
     }
     plain *= lfe::kRadPerArcsec;
-    CHECK(bound >= plain && bound <= plain * (1.0 + 1.1e-6));
+    // At least the evaluation's own error above the plain sum (MDL-004: 7 x 2^-24 + 1e-12 of it),
+    // and no more than the documented margin.
+    CHECK(bound >= plain * (1.0 + kModelRelativeBound) && bound <= plain * (1.0 + 1.1e-6));
     for (int i = 0; i < 2000; ++i) {
       Harmonics h{};
       computeHarmonics(phase(rng), m, h);
