@@ -12,6 +12,7 @@
 
 #include <cmath>
 
+#include "math/rotation.hpp"
 #include "math/trig.hpp"
 
 namespace lfe {
@@ -152,21 +153,11 @@ LFE_HOT_INLINE bool pairAttitude(const Vec3& b1_j2000, const Vec3& b2_j2000,
 
 namespace detail {
 
-// A quaternion on two vector lanes in Eigen's storage order: (x, y), (z, w).
-struct QuatLanes {
-  Lanes2 xy, zw;
-};
-__attribute__((always_inline)) inline QuatLanes lanesOf(const Quat& q) {
-  return QuatLanes{Lanes2{q.x(), q.y()}, Lanes2{q.z(), q.w()}};
-}
-__attribute__((always_inline)) inline Quat quatOf(const QuatLanes& l) {
-  return Quat(l.zw[1], l.xy[0], l.xy[1], l.zw[0]);
-}
-
 // sum += sign(first . c) c: the term added component by component (times +-1, exact), the sign
 // from the dot product summed on the lanes as (x x + z z) + (y y + w w) (ATT-007).
-__attribute__((always_inline)) inline void addAligned(const QuatLanes& first, const QuatLanes& c,
-                                                      QuatLanes& sum) {
+__attribute__((always_inline)) inline void addAligned(const math::QuatLanes& first,
+                                                      const math::QuatLanes& c,
+                                                      math::QuatLanes& sum) {
   const Lanes2 m = first.xy * c.xy + first.zw * c.zw;
   const double sign = m[0] + m[1] < 0.0 ? -1.0 : 1.0;
   const Lanes2 f = {sign, sign};
@@ -184,12 +175,12 @@ LFE_HOT_INLINE Quat alignedSum(const Quat* q, int n) {
   if (n <= 0) {
     return Quat::Identity();
   }
-  const detail::QuatLanes first = detail::lanesOf(q[0]);
-  detail::QuatLanes sum = first;
+  const math::QuatLanes first = math::lanesOf(q[0]);
+  math::QuatLanes sum = first;
   for (int i = 1; i < n && i < 8; ++i) {
-    detail::addAligned(first, detail::lanesOf(q[i]), sum);
+    detail::addAligned(first, math::lanesOf(q[i]), sum);
   }
-  return detail::quatOf(sum);
+  return math::quatOf(sum);
 }
 
 // Average of n unit quaternions that represent nearly the same rotation (sign-aligned sum,

@@ -512,8 +512,8 @@ void Compensator::step(double t_s, CycleOutput& out) {
     // (attitude.hpp alignedSum, the same terms in the same order, accumulated as they are formed
     // so that none goes through an array); the rotations below are unit and the output is
     // normalised once at the end.
-    detail::QuatLanes first = detail::lanesOf(Quat::Identity());
-    detail::QuatLanes sum = first;
+    math::QuatLanes first = math::lanesOf(Quat::Identity());
+    math::QuatLanes sum = first;
     int n = 0;
     LFE_UNROLL(3)
     for (int p = 0; p < kPairCount; ++p) {
@@ -527,7 +527,7 @@ void Compensator::step(double t_s, CycleOutput& out) {
         c = correctBy(c, a, bit(plan->tiny_mask, k));
         applied[0] += a[0], applied[1] += a[1], applied[2] += a[2];
       }
-      const detail::QuatLanes cl = detail::lanesOf(c);
+      const math::QuatLanes cl = math::lanesOf(c);
       if (n == 0) {
         first = cl;
         sum = cl;
@@ -536,7 +536,7 @@ void Compensator::step(double t_s, CycleOutput& out) {
       }
       ++n;
     }
-    q_j2000_from_ref = detail::quatOf(sum);
+    q_j2000_from_ref = math::quatOf(sum);
     // Diagnostics: the fused attitude moved by the mean of the pair corrections (first order).
     const double inv_n = 1.0 / static_cast<double>(n);
     out.internal_correction_rad[0] = applied[0] * inv_n;

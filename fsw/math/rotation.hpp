@@ -42,6 +42,17 @@ constexpr double kTinyDatumAngle_rad = 1.0e-3;
 typedef double Lanes2 __attribute__((vector_size(16)));
 typedef long long LaneIndex2 __attribute__((vector_size(16)));
 
+// A quaternion on two vector lanes in Eigen's storage order: (x, y), (z, w).
+struct QuatLanes {
+  Lanes2 xy, zw;
+};
+__attribute__((always_inline)) inline QuatLanes lanesOf(const Quat& q) {
+  return QuatLanes{Lanes2{q.x(), q.y()}, Lanes2{q.z(), q.w()}};
+}
+__attribute__((always_inline)) inline Quat quatOf(const QuatLanes& l) {
+  return Quat(l.zw[1], l.xy[0], l.xy[1], l.zw[0]);
+}
+
 // True when datumRotation takes the short series (ROT-008): one compare for the three angles, the
 // sum of their magnitudes (false for NaN).
 inline bool isTinyDatum(double yaw, double roll, double pitch) {
@@ -128,26 +139,25 @@ LFE_HOT_INLINE Quat applyTinyDatumCorrection(const Quat& q_j2000_from_source,
   double sz, cz, sx, cx, sy, cy;
   tinyHalfAngles(yaw, roll, pitch, sz, cz, sx, cx, sy, cy);
   const LaneIndex2 swap = {1, 0};
-  Lanes2 xy = {q_j2000_from_source.x(), q_j2000_from_source.y()};
-  Lanes2 zw = {q_j2000_from_source.z(), q_j2000_from_source.w()};
+  QuatLanes q = lanesOf(q_j2000_from_source);
   {
     const Lanes2 c = {cy, cy}, s = {sy, -sy};
-    const Lanes2 nxy = xy * c + zw * s;
-    zw = zw * c - xy * s;
-    xy = nxy;
+    const Lanes2 nxy = q.xy * c + q.zw * s;
+    q.zw = q.zw * c - q.xy * s;
+    q.xy = nxy;
   }
   {
     const Lanes2 c = {cx, cx}, s = {sx, sx};
-    const Lanes2 nxy = xy * c - __builtin_shuffle(zw, swap) * s;
-    zw = zw * c + __builtin_shuffle(xy, swap) * s;
-    xy = nxy;
+    const Lanes2 nxy = q.xy * c - __builtin_shuffle(q.zw, swap) * s;
+    q.zw = q.zw * c + __builtin_shuffle(q.xy, swap) * s;
+    q.xy = nxy;
   }
   {
     const Lanes2 c = {cz, cz}, s = {-sz, sz};
-    xy = xy * c + __builtin_shuffle(xy, swap) * s;
-    zw = zw * c + __builtin_shuffle(zw, swap) * s;
+    q.xy = q.xy * c + __builtin_shuffle(q.xy, swap) * s;
+    q.zw = q.zw * c + __builtin_shuffle(q.zw, swap) * s;
   }
-  return Quat(zw[1], xy[0], xy[1], zw[0]);
+  return quatOf(q);
 }
 
 // The same for any angles: the tiny path when isTinyDatum holds, otherwise the general one.

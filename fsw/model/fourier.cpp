@@ -169,15 +169,7 @@ namespace model_detail {
 
 void evaluateSetsFromPhasorAnyM(double c1, double s1, int m, const DatumSet* const* sets,
                                 int count, double (*angles_rad)[kAxisCount]) {
-  if (count < 0 || count > kMaxSetsPerCycle) {
-    return;
-  }
-  if (clampHarmonics(m) == kMaxHarmonics) {
-    Lanes4 lanes;
-    harmonicLanes8(c1, s1, lanes);
-    evaluateAll(sets, count, kMaxHarmonics, lanes, angles_rad);
-    return;
-  }
+  // MDL-007 by construction: the two steps themselves (evaluateSets checks count).
   Harmonics h;  // local, not handed out: the compiler keeps what it can in registers
   harmonicsFromPhasor(c1, s1, m, h);
   evaluateSets(sets, count, h, angles_rad);

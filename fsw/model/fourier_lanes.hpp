@@ -103,8 +103,8 @@ LFE_UNROLL(2)
 }
 
 // Harmonics from (c1, s1) = (cos u, sin u) up to m, then every set's angles (MDL-007): inline for
-// the flight tables' M = 8; other M through fourier.cpp. count outside 0..kMaxSetsPerCycle:
-// nothing is evaluated.
+// the flight tables' M = 8; any other m (clamped there) through fourier.cpp's two steps. count
+// outside 0..kMaxSetsPerCycle: nothing is evaluated.
 void evaluateSetsFromPhasorAnyM(double c1, double s1, int m, const DatumSet* const* sets,
                                 int count, double (*angles_rad)[kAxisCount]);
 
