@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "math/trig.hpp"
-#include "common/poison.hpp"
+#include "common/portability.hpp"
 
 namespace lfe {
 
@@ -17,17 +17,27 @@ bool makePairGeometry(const Vec3& b1_body, const Vec3& b2_body, PairGeometry& ou
     return false;
   }
   out.q_basis_from_body = quatOfBasis(b).normalized().conjugate();
-  const double bw = out.q_basis_from_body.w(), bx = out.q_basis_from_body.x();
-  const double by = out.q_basis_from_body.y(), bz = out.q_basis_from_body.z();
-  const detail::Lanes2 lanes[8] = {{bw, bx}, {-bx, bw}, {-by, bz}, {-bz, -by},
-                                   {by, bz}, {-bz, by}, {bw, -bx}, {bx, bw}};
-  for (int i = 0; i < 8; ++i) {
-    out.basis_lanes[i] = lanes[i];
-  }
   out.sum_norm = b.sum_norm;
   out.diff_norm = b.diff_norm;
   out.nominal_angle_rad = 2.0 * math::arcTan2(b.diff_norm, b.sum_norm);
   return true;
+}
+
+Quat alignedSum(const Quat* q, int n) {
+  if (n <= 0) {
+    return Quat::Identity();
+  }
+  const Quat& first = q[0];
+  Quat sum = first;
+  for (int i = 1; i < n && i < 8; ++i) {
+    const double dot = first.coeffs().dot(q[i].coeffs());
+    if (dot < 0.0) {
+      sum.coeffs() -= q[i].coeffs();
+    } else {
+      sum.coeffs() += q[i].coeffs();
+    }
+  }
+  return sum;
 }
 
 }  // namespace lfe

@@ -6,31 +6,19 @@
 // boresights define it; with the nominal installation and no deformation it equals the body frame.
 #pragma once
 
-#include "common/eigen.hpp"
-#include "common/hot.hpp"
-#include "common/types.hpp"
-
 #include <cmath>
 
+#include "common/eigen.hpp"
+#include "common/types.hpp"
 #include "math/rotation.hpp"
 #include "math/trig.hpp"
 
 namespace lfe {
 
-namespace detail {
-// Two doubles as one GCC vector (lane-wise IEEE arithmetic: SSE2 on x86-64, the same scalar
-// operations in the same order on targets without double SIMD; -ffp-contract=off keeps them unfused).
-typedef double Lanes2 __attribute__((vector_size(16)));
-}  // namespace detail
-
 // Constant geometry of one pair, derived once from the nominal installations.
 // The pair basis is u ~ b1 + b2, v ~ b1 - b2, w = u x v (orthonormal for unit b1, b2).
 struct PairGeometry {
   Quat q_basis_from_body;    // conj of the nominal basis [u v w] in body
-  // The same quaternion b as the constants of the product a * b on two vector lanes (w, x), (y, z)
-  // (pairAttitude): (bw, bx), (-bx, bw), (-by, bz), (-bz, -by), (by, bz), (-bz, by), (bw, -bx),
-  // (bx, bw) (ATT-008).
-  detail::Lanes2 basis_lanes[8];
   double sum_norm;           // |b1 + b2| of the nominal boresights
   double diff_norm;          // |b1 - b2| of the nominal boresights
   double nominal_angle_rad;  // nominal inter-boresight angle = 2 atan2(diff_norm, sum_norm)
@@ -50,8 +38,7 @@ struct Basis {
   double sum_norm, diff_norm;
 };
 
-// always_inline: on the per-cycle path the Basis then lives in registers, not on the stack.
-__attribute__((always_inline)) inline bool makeBasis(const Vec3& b1, const Vec3& b2, Basis& out) {
+inline bool makeBasis(const Vec3& b1, const Vec3& b2, Basis& out) {
   const double s0 = b1.x() + b2.x(), s1 = b1.y() + b2.y(), s2 = b1.z() + b2.z();
   const double d0 = b1.x() - b2.x(), d1 = b1.y() - b2.y(), d2 = b1.z() - b2.z();
   const double ns2 = s0 * s0 + s1 * s1 + s2 * s2;
@@ -72,7 +59,7 @@ __attribute__((always_inline)) inline bool makeBasis(const Vec3& b1, const Vec3&
 
 // Quaternion of the rotation whose matrix has columns u, v, w (Shepperd: the largest of the four
 // candidate squares is taken, so the square root never sees cancellation).
-__attribute__((always_inline)) inline Quat quatOfBasis(const Basis& b) {
+inline Quat quatOfBasis(const Basis& b) {
   const double r00 = b.u[0], r10 = b.u[1], r20 = b.u[2];
   const double r01 = b.v[0], r11 = b.v[1], r21 = b.v[2];
   const double r02 = b.w[0], r12 = b.w[1], r22 = b.w[2];
@@ -122,7 +109,7 @@ struct PairAttitude {
 // heads leaves the result unchanged and a change of the inter-boresight angle is split evenly
 // between them (no head is "master"). False if the boresights are degenerate (out is then the
 // identity and 0). Inline: it runs for every pair of every cycle.
-LFE_HOT_INLINE bool pairAttitude(const Vec3& b1_j2000, const Vec3& b2_j2000,
+inline bool pairAttitude(const Vec3& b1_j2000, const Vec3& b2_j2000,
                                  const PairGeometry& geometry, PairAttitude& out) {
   detail::Basis b;
   if (!detail::makeBasis(b1_j2000, b2_j2000, b)) {
@@ -134,15 +121,7 @@ LFE_HOT_INLINE bool pairAttitude(const Vec3& b1_j2000, const Vec3& b2_j2000,
   //   R [u v w]_body = [u v w]_j2000  =>  q = q([u v w]_j2000) * conj(q([u v w]_body)).
   // Both factors are unit to rounding (an orthonormal basis, a normalised constant): no
   // normalisation here; fusion normalises, and the compensator normalises its output once.
-  // The product on two lanes: (w, x) = aw K0 + ax K1 + ay K2 + az K3, (y, z) = aw K4 + ... + az K7
-  // with the lane constants K of the body basis (PairGeometry::basis_lanes), summed in that order.
-  const Quat a = detail::quatOfBasis(b);
-  using detail::Lanes2;
-  const Lanes2* const k = geometry.basis_lanes;
-  const Lanes2 aw = {a.w(), a.w()}, ax = {a.x(), a.x()}, ay = {a.y(), a.y()}, az = {a.z(), a.z()};
-  const Lanes2 r01 = ((aw * k[0] + ax * k[1]) + ay * k[2]) + az * k[3];
-  const Lanes2 r23 = ((aw * k[4] + ax * k[5]) + ay * k[6]) + az * k[7];
-  out.q_j2000_from_pair = Quat(r01[0], r01[1], r23[0], r23[1]);
+  out.q_j2000_from_pair = detail::quatOfBasis(b) * geometry.q_basis_from_body;
   // angle = 2 atan(nd / ns): the deviation from nominal by the angle-difference formula, so that
   // a few arcseconds are not computed as the difference of two angles near 1 rad.
   const double num = b.diff_norm * geometry.sum_norm - b.sum_norm * geometry.diff_norm;
@@ -151,37 +130,11 @@ LFE_HOT_INLINE bool pairAttitude(const Vec3& b1_j2000, const Vec3& b2_j2000,
   return true;
 }
 
-namespace detail {
-
-// sum += sign(first . c) c: the term added component by component (times +-1, exact), the sign
-// from the dot product summed on the lanes as (x x + z z) + (y y + w w) (ATT-007).
-__attribute__((always_inline)) inline void addAligned(const math::QuatLanes& first,
-                                                      const math::QuatLanes& c,
-                                                      math::QuatLanes& sum) {
-  const Lanes2 m = first.xy * c.xy + first.zw * c.zw;
-  const double sign = m[0] + m[1] < 0.0 ? -1.0 : 1.0;
-  const Lanes2 f = {sign, sign};
-  sum.xy += f * c.xy;
-  sum.zw += f * c.zw;
-}
-
-}  // namespace detail
-
 // Sign-aligned sum of n quaternions that represent nearly the same rotation (each term's sign
-// chosen by its dot product with the first, detail::addAligned), not normalised: the fused
-// attitude up to its norm, for a caller that applies further rotations and normalises once at the
-// end (ATT-007).
-LFE_HOT_INLINE Quat alignedSum(const Quat* q, int n) {
-  if (n <= 0) {
-    return Quat::Identity();
-  }
-  const math::QuatLanes first = math::lanesOf(q[0]);
-  math::QuatLanes sum = first;
-  for (int i = 1; i < n && i < 8; ++i) {
-    detail::addAligned(first, math::lanesOf(q[i]), sum);
-  }
-  return math::quatOf(sum);
-}
+// chosen by its dot product with the first), not normalised: the fused attitude up to its norm,
+// for a caller that applies further rotations and normalises once at the end (ATT-007). At most
+// 8 terms are summed.
+Quat alignedSum(const Quat* q, int n);
 
 // Average of n unit quaternions that represent nearly the same rotation (sign-aligned sum,
 // normalised): the fusion of corrected pair attitudes. Second-order accurate in their spread.

@@ -3,11 +3,10 @@
 #include <cmath>
 #include <limits>
 
-#include "common/hot.hpp"
 #include "math/rotation.hpp"
-#include "model/fourier_lanes.hpp"
+#include "model/fourier.hpp"
 #include "phase/phase.hpp"
-#include "common/poison.hpp"
+#include "common/portability.hpp"
 
 namespace lfe {
 namespace {
@@ -21,25 +20,12 @@ inline bool bit(unsigned mask, int i) { return ((mask >> i) & 1u) != 0u; }
 // NOT normalised: normalised, it is nlerp, which over one sample interval (~1e-4 rad) equals slerp
 // to ~1e-13 rad. Its norm is 1 - O(angle^2): the boresight takes it as it is (boresightOfScaled
 // divides by |q|^2), and the single-head path normalises it (normalise below).
-// On the two lanes (w, x), (y, z) of GCC vectors (lane-wise IEEE, as fsw/model): each component is
-// a0 q0 + a1 q1 as in scalar code; the dot product, used for its sign only, is summed as
-// (w w + y y) + (x x + z z).
-typedef double Lanes2 __attribute__((vector_size(16)));
-__attribute__((always_inline)) inline Lanes2 load2(const double* p) {
-  Lanes2 v;
-  __builtin_memcpy(&v, p, sizeof v);  // unaligned load of p[0], p[1]
-  return v;
-}
-LFE_HOT_INLINE Quat lerp(const WireQuat& q0, const WireQuat& q1, double alpha) {
-  const Lanes2 a01 = load2(&q0.w), a23 = load2(&q0.y);
-  const Lanes2 b01 = load2(&q1.w), b23 = load2(&q1.y);
-  const Lanes2 m = a01 * b01 + a23 * b23;
-  const double dot = m[0] + m[1];
+Quat lerp(const WireQuat& q0, const WireQuat& q1, double alpha) {
+  const double dot = q0.w * q1.w + q0.x * q1.x + q0.y * q1.y + q0.z * q1.z;
   const double a0 = 1.0 - alpha;
   const double a1 = dot < 0.0 ? -alpha : alpha;
-  const Lanes2 f0 = {a0, a0}, f1 = {a1, a1};
-  const Lanes2 r01 = f0 * a01 + f1 * b01, r23 = f0 * a23 + f1 * b23;
-  return Quat(r01[0], r01[1], r23[0], r23[1]);
+  return Quat(a0 * q0.w + a1 * q1.w, a0 * q0.x + a1 * q1.x, a0 * q0.y + a1 * q1.y,
+              a0 * q0.z + a1 * q1.z);
 }
 
 // q / |q| by one square root and one division.
@@ -106,7 +92,6 @@ Compensator::Compensator()
       configured_(false),
       table_(),
       has_table_(false),
-      tiny_sets_(0u),
       abc_plan_(emptyPlan()),
       heads_(),
       have_gps_(false),
@@ -167,18 +152,9 @@ TableStatus Compensator::installTable(const uint8_t* image, size_t length) {
   if (status == TableStatus::Ok) {
     status = decodeTable(image, length, table_);
     has_table_ = status == TableStatus::Ok;
-    // The sets whose every evaluation takes the tiny correction path (CMP-014): known once here,
-    // so that the cycle need not test the angles.
-    tiny_sets_ = 0u;
-    for (int i = 0; has_table_ && i < kSetCount; ++i) {
-      if (bit(table_.set_mask, i) &&
-          angleBoundRad(table_.sets[i], table_.harmonics) <= math::kTinyDatumAngle_rad) {
-        tiny_sets_ = static_cast<uint8_t>(tiny_sets_ | (1u << i));
-      }
-    }
     abc_plan_ = emptyPlan();
     if (has_table_) {
-      planSets(table_, tiny_sets_, 7u, 7u, abc_plan_);
+      planSets(table_, 7u, 7u, abc_plan_);
     }
   }
   return status;
@@ -222,16 +198,14 @@ Reject Compensator::ingestStar(const StarSample& sample) {
   }
   // Stored as received (alignment hands on an unnormalised interpolation or the sample itself).
   unsigned k;  // the slot the sample goes to
-  if (hist.n == static_cast<unsigned>(kHistory)) {
+  if (hist.n == kHistory) {
     k = hist.first;  // overwrite the oldest
-    hist.first = (k + 1u) & (kHistory - 1u);
+    hist.first = (k + 1u) % kHistory;
   } else {
-    k = (hist.first + hist.n) & (kHistory - 1u);
+    k = (hist.first + hist.n) % kHistory;
     ++hist.n;
   }
-  const Sample in{sample.t_s, sample.q_j2000_from_sensor};  // formed once, stored twice
-  hist.slot[k] = in;
-  hist.slot[k + kHistory] = in;
+  hist.slot[k] = Sample{sample.t_s, sample.q_j2000_from_sensor};
   hist.newest_t_s = sample.t_s;
   ++counters_.accepted[h];
   return Reject::None;
@@ -265,49 +239,50 @@ Reject Compensator::ingestGps(const GpsFix& fix) {
   return reason;
 }
 
-LFE_HOT_INLINE bool Compensator::alignHead(int head, double t_s, Quat& q_out,
-                                           bool& extrapolated) const {
+bool Compensator::alignHead(int head, double t_s, Quat& q_out, bool& extrapolated) const {
   const HeadHistory& hist = heads_[head];
-  const Sample* const s = hist.samples();
-  const Sample* const end = s + hist.n;
+  const int n = static_cast<int>(hist.n);
   extrapolated = false;
-  const Sample* p = end;  // first sample not before the epoch; searched from the newest, since
-                          // only the few samples received after the epoch lie above it
-  while (p != s && !(p[-1].t_s < t_s)) {
+  // p: the first sample (oldest first) not before the epoch, n if none. Searched from the newest,
+  // since only the few samples received after the epoch lie above it.
+  int p = n;
+  while (p > 0 && !(hist.at(p - 1).t_s < t_s)) {
     --p;
   }
-  const Sample* s0;  // the two samples to blend
-  const Sample* s1;
-  if (p != end) {
-    if (p->t_s == t_s) {
-      q_out = math::toEigen(p->q_j2000_from_sensor);  // as received (| |q| - 1 | <= 1e-6)
+  int i0;  // the two samples to blend
+  int i1;
+  if (p < n) {
+    if (hist.at(p).t_s == t_s) {
+      q_out = math::toEigen(hist.at(p).q_j2000_from_sensor);  // as received (| |q| - 1 | <= 1e-6)
       return true;
     }
-    if (p == s) {
+    if (p == 0) {
       return false;  // every sample is after the epoch: no backward extrapolation
     }
-    s0 = p - 1;
-    s1 = p;
+    i0 = p - 1;
+    i1 = p;
   } else {
     // Every sample is before the epoch: bounded linear extrapolation from the newest two.
-    if (end - s < 2 || t_s - end[-1].t_s > config_.max_extrapolation_s ||
-        end[-1].t_s - end[-2].t_s < config_.min_extrapolation_base_s) {
+    if (n < 2 || t_s - hist.at(n - 1).t_s > config_.max_extrapolation_s ||
+        hist.at(n - 1).t_s - hist.at(n - 2).t_s < config_.min_extrapolation_base_s) {
       return false;
     }
-    s0 = end - 2;
-    s1 = end - 1;
+    i0 = n - 2;
+    i1 = n - 1;
     extrapolated = true;
   }
-  const double gap = s1->t_s - s0->t_s;
+  const Sample& s0 = hist.at(i0);
+  const Sample& s1 = hist.at(i1);
+  const double gap = s1.t_s - s0.t_s;
   if (gap > config_.max_interpolation_gap_s) {
     extrapolated = false;
     return false;
   }
-  q_out = lerp(s0->q_j2000_from_sensor, s1->q_j2000_from_sensor, (t_s - s0->t_s) / gap);
+  q_out = lerp(s0.q_j2000_from_sensor, s1.q_j2000_from_sensor, (t_s - s0.t_s) / gap);
   return true;
 }
 
-LFE_HOT_INLINE bool Compensator::phaseAt(double t_s, double& u_rad, uint16_t& flags) const {
+bool Compensator::phaseAt(double t_s, double& u_rad, uint16_t& flags) const {
   if (has_table_ && table_.phase_source == PhaseSource::Time) {
     u_rad = timePhase(t_s, table_.t0_gps_s, table_.omega0_rad_s);
     return true;
@@ -332,21 +307,14 @@ void copy3(const double in[3], double out[3]) {
   out[2] = in[2];
 }
 
-// q turned by a set's correction: the tiny path without testing the angles when the table bounds
-// them (CMP-014: the path the test would choose, so the same bits).
-LFE_HOT_INLINE Quat correctBy(const Quat& q, const double angles_rad[kAxisCount], bool tiny) {
-  return tiny ? math::applyTinyDatumCorrection(q, angles_rad)
-              : math::applyDatumCorrection(q, angles_rad);
-}
-
 }  // namespace
 
 Compensator::SetPlan Compensator::emptyPlan() {
-  return SetPlan{{0u, 0u, 0u, 0u}, 0u, 0, {-1, -1, -1}, -1, -1, true};  // ids from count on: unread
+  return SetPlan{{0u, 0u, 0u, 0u}, 0, {-1, -1, -1}, -1, -1, true};  // ids from count on: unread
 }
 
-void Compensator::planSets(const CoefficientTable& table, unsigned tiny_sets, unsigned used,
-                           unsigned pair_mask, SetPlan& plan) {
+void Compensator::planSets(const CoefficientTable& table, unsigned used, unsigned pair_mask,
+                           SetPlan& plan) {
   plan = emptyPlan();
   // Entry of set id in the plan, or -1 when the table lacks it.
   auto add = [&](SetId id) -> int8_t {
@@ -356,9 +324,6 @@ void Compensator::planSets(const CoefficientTable& table, unsigned tiny_sets, un
     }
     const int k = plan.count;
     plan.id[k] = static_cast<uint8_t>(i);
-    if (bit(tiny_sets, static_cast<int>(i))) {
-      plan.tiny_mask = static_cast<uint8_t>(plan.tiny_mask | (1u << k));
-    }
     plan.count = static_cast<int8_t>(k + 1);
     return static_cast<int8_t>(k);
   };
@@ -386,20 +351,7 @@ void Compensator::planSets(const CoefficientTable& table, unsigned tiny_sets, un
 }
 
 void Compensator::step(double t_s, CycleOutput& out) {
-  // Every field 0 (value initialisation), as 16-byte stores of zero rather than a string store.
-  {
-    typedef double Zero2 __attribute__((vector_size(16)));
-    static_assert(sizeof(CycleOutput) % 8 == 0, "CycleOutput is whole 8-byte words");
-    const Zero2 zero = {0.0, 0.0};
-    unsigned char* const p = reinterpret_cast<unsigned char*>(&out);
-    LFE_UNROLL(9)
-    for (size_t i = 0; i + 16 <= sizeof(CycleOutput); i += 16) {
-      __builtin_memcpy(p + i, &zero, 16);
-    }
-    if (sizeof(CycleOutput) % 16 != 0) {
-      __builtin_memcpy(p + sizeof(CycleOutput) - 8, &zero, 8);
-    }
-  }
+  out = CycleOutput{};  // every field 0
   ++counters_.cycles;
   if (!std::isfinite(t_s)) {
     ++counters_.cycles_by_mode[0];  // no epoch: no attitude, and the time limits stay as they were
@@ -413,7 +365,6 @@ void Compensator::step(double t_s, CycleOutput& out) {
   // Only the aligned heads' entries (mask) are read; zeroed so that flow analysis sees them set.
   Vec3 bore_j2000[kHeadCount] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
   unsigned mask = 0u;
-  LFE_UNROLL(3)
   for (int h = 0; h < kHeadCount; ++h) {
     bool extrapolated = false;
     if (configured_ && alignHead(h, t_s, q_sensor[h], extrapolated)) {
@@ -429,7 +380,6 @@ void Compensator::step(double t_s, CycleOutput& out) {
   // 2. Pair attitudes and the inter-boresight monitor (the seed's LFE detector, Figs 1-3).
   PairAttitude pair[kPairCount];
   unsigned pair_mask = 0u;
-  LFE_UNROLL(3)
   for (int p = 0; p < kPairCount; ++p) {
     const int h1 = static_cast<int>(kPairFirst[p]);
     const int h2 = static_cast<int>(kPairSecond[p]);
@@ -481,11 +431,10 @@ void Compensator::step(double t_s, CycleOutput& out) {
     plan = &local_plan;
   } else {
     if (used != 7u || pair_mask != 7u) {
-      planSets(*table, tiny_sets_, used, pair_mask, local_plan);
+      planSets(*table, used, pair_mask, local_plan);
       plan = &local_plan;
     }
     const DatumSet* set[kMaxSetsPerCycle];
-    LFE_UNROLL(4)
     for (int k = 0; k < kMaxSetsPerCycle; ++k) {
       set[k] = &table->sets[plan->id[k] & (kSetCount - 1)];  // entries from count on are not read
     }
@@ -498,7 +447,7 @@ void Compensator::step(double t_s, CycleOutput& out) {
     } else {
       propagatePhasor(gps_phase_, t_s - gps_t_s_, cos_u, sin_u);
     }
-    model_detail::evaluateSetsHot(cos_u, sin_u, table->harmonics, set, plan->count, angles_rad);
+    evaluateSetsFromPhasor(cos_u, sin_u, table->harmonics, set, plan->count, angles_rad);
   }
   const int mode_idx = plan->mode_idx;
   const int ext_idx = plan->ext_idx;
@@ -509,34 +458,24 @@ void Compensator::step(double t_s, CycleOutput& out) {
   if (used_heads == 3) {
     double applied[3] = {0.0, 0.0, 0.0};  // sum of the pair corrections (the reference's is 0)
     // The fused attitude up to its norm: the sign-aligned sum of the corrected pair attitudes
-    // (attitude.hpp alignedSum, the same terms in the same order, accumulated as they are formed
-    // so that none goes through an array); the rotations below are unit and the output is
-    // normalised once at the end.
-    math::QuatLanes first = math::lanesOf(Quat::Identity());
-    math::QuatLanes sum = first;
+    // (attitude.hpp alignedSum); the rotations below are unit and the output is normalised once
+    // at the end.
+    Quat corrected[kPairCount];
     int n = 0;
-    LFE_UNROLL(3)
     for (int p = 0; p < kPairCount; ++p) {
       if (!bit(pair_mask, p)) {
         continue;
       }
-      Quat c = pair[p].q_j2000_from_pair;
+      corrected[n] = pair[p].q_j2000_from_pair;
       const int k = plan->pair_idx[p];
       if (k >= 0) {
         const double* a = angles_rad[k];
-        c = correctBy(c, a, bit(plan->tiny_mask, k));
+        corrected[n] = math::applyDatumCorrection(corrected[n], a);
         applied[0] += a[0], applied[1] += a[1], applied[2] += a[2];
-      }
-      const math::QuatLanes cl = math::lanesOf(c);
-      if (n == 0) {
-        first = cl;
-        sum = cl;
-      } else {
-        detail::addAligned(first, cl, sum);
       }
       ++n;
     }
-    q_j2000_from_ref = math::quatOf(sum);
+    q_j2000_from_ref = alignedSum(corrected, n);
     // Diagnostics: the fused attitude moved by the mean of the pair corrections (first order).
     const double inv_n = 1.0 / static_cast<double>(n);
     out.internal_correction_rad[0] = applied[0] * inv_n;
@@ -550,7 +489,7 @@ void Compensator::step(double t_s, CycleOutput& out) {
   }
   if (mode_idx >= 0) {
     const double* a = angles_rad[mode_idx];
-    q_j2000_from_ref = correctBy(q_j2000_from_ref, a, bit(plan->tiny_mask, mode_idx));
+    q_j2000_from_ref = math::applyDatumCorrection(q_j2000_from_ref, a);
     out.internal_correction_rad[0] += a[0];  // three heads: on top of the pairs' mean
     out.internal_correction_rad[1] += a[1];
     out.internal_correction_rad[2] += a[2];
@@ -564,7 +503,7 @@ void Compensator::step(double t_s, CycleOutput& out) {
       flags |= calibrated ? out_flags::kInternalCorrected : out_flags::kModeUncalibrated;
     }
     if (ext_idx >= 0) {
-      q_j2000_from_cam = correctBy(q_j2000_from_ref, angles_rad[ext_idx], bit(plan->tiny_mask, ext_idx));
+      q_j2000_from_cam = math::applyDatumCorrection(q_j2000_from_ref, angles_rad[ext_idx]);
       copy3(angles_rad[ext_idx], out.external_correction_rad);
       flags |= out_flags::kExternalCorrected;
       if (!(wrapTwoPi(u_rad - table_.ext_cover_start_rad) < table_.ext_cover_length_rad)) {

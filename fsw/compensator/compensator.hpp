@@ -68,9 +68,6 @@ class Compensator {
   // failure. No decoded copy on the stack (TBL-015).
   TableStatus installTable(const uint8_t* image, size_t length);
   bool hasTable() const { return has_table_; }
-  // Bit i: set i of the installed table is bounded within math::kTinyDatumAngle_rad
-  // (angleBoundRad, MDL-008), so the cycle corrects by it without testing its angles (CMP-014).
-  uint8_t tinySetMask() const { return tiny_sets_; }
   const CoefficientTable& table() const { return table_; }
 
   // Inputs. Both return the reason (None = accepted) and count it.
@@ -88,7 +85,7 @@ class Compensator {
  private:
   // Samples kept per head: 0.8 s at 10 Hz, enough to bracket an epoch with arrival lags up to
   // about 0.6 s (docs/design/compensator.md).
-  static constexpr int kHistory = 8;
+  static constexpr unsigned kHistory = 8;
 
   // One accepted sample: time and quaternion side by side (one index per slot).
   struct Sample {
@@ -97,22 +94,20 @@ class Compensator {
                                    // | |q| - 1 | by 1e-6); converted (toEigen) where aligned
   };
 
-  // The newest samples of one head, oldest first (times strictly increasing). A ring whose every
-  // slot is stored twice (at k and k + kHistory), so that the n samples from `first` on are always
-  // contiguous: insertion stays O(1) and the per-cycle search runs over a plain array.
+  // The newest samples of one head in a ring: sample i (0 = oldest, n - 1 = newest; times
+  // strictly increasing) is slot[(first + i) % kHistory].
   struct HeadHistory {
-    Sample slot[2 * kHistory];
+    Sample slot[kHistory];
     double newest_t_s;  // time of the newest sample; -infinity while there is none
     unsigned first;
     unsigned n;
-    const Sample* samples() const { return &slot[first]; }
+    const Sample& at(int i) const { return slot[(first + static_cast<unsigned>(i)) % kHistory]; }
   };
 
   // The datum sets a cycle of one mode applies, in evaluation order, and where each use finds its
   // entry (-1: none). Built per cycle, or once per table for the three-head mode (abc_plan_).
   struct SetPlan {
     uint8_t id[kMaxSetsPerCycle];  // SetId of entry k
-    uint8_t tiny_mask;             // bit k: entry k's angles always pass math::isTinyDatum
     int8_t count;
     int8_t pair_idx[kPairCount];   // three heads: each corrected pair's entry
     int8_t mode_idx;               // the two-head pair's, single head's or ABC residual entry
@@ -120,8 +115,8 @@ class Compensator {
     bool calibrated;               // every set the mode needs is in the table
   };
   static SetPlan emptyPlan();  // nothing applies: no entries, every index -1, calibrated
-  static void planSets(const CoefficientTable& table, unsigned tiny_sets, unsigned used,
-                       unsigned pair_mask, SetPlan& plan);
+  static void planSets(const CoefficientTable& table, unsigned used, unsigned pair_mask,
+                       SetPlan& plan);
 
   bool alignHead(int head, double t_s, Quat& q_out, bool& extrapolated) const;
   bool phaseAt(double t_s, double& u_rad, uint16_t& flags) const;
@@ -133,7 +128,6 @@ class Compensator {
 
   CoefficientTable table_;
   bool has_table_;
-  uint8_t tiny_sets_;  // bit i: set i's angles always pass math::isTinyDatum (angleBoundRad)
   SetPlan abc_plan_;   // planSets for three heads and three pairs, made when the table is installed
 
   HeadHistory heads_[kHeadCount];

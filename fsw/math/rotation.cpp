@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "math/trig.hpp"
-#include "common/poison.hpp"
+#include "common/portability.hpp"
 
 namespace lfe::math {
 

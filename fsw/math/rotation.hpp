@@ -1,20 +1,19 @@
 // Rotation helpers: the ONE wire <-> Eigen quaternion conversion point, and the datum rotation
 // in the ICD's yaw/roll/pitch order (docs/icd/README.md, section Rotations).
 //
-// Conventions (BRIEF.md): Hamilton quaternions, scalar first on the wire. q_a_from_b maps b-frame
-// vectors into frame a: v_a = q_a_from_b * v_b * conj(q_a_from_b). Compositions read right to
-// left: q_a_from_c = q_a_from_b * q_b_from_c.
+// Conventions (docs/icd/README.md): Hamilton quaternions, scalar first on the wire.
+// q_a_from_b maps b-frame vectors into frame a: v_a = q_a_from_b * v_b * conj(q_a_from_b).
+// Compositions read right to left: q_a_from_c = q_a_from_b * q_b_from_c.
 //
 // Datum angles (psi yaw about z, phi roll about x, theta pitch about y), active rotations:
 //   R_target_from_source = Rz(psi) Rx(phi) Ry(theta)
 // so for small angles R ~ I + [(phi, theta, psi)]x. Requirement IDs: docs/design/math.md (ROT-xxx).
 #pragma once
 
-#include "common/eigen.hpp"
-#include "common/hot.hpp"
-#include "common/types.hpp"
 #include <cmath>
 
+#include "common/eigen.hpp"
+#include "common/types.hpp"
 #include "math/trig.hpp"
 
 namespace lfe::math {
@@ -23,157 +22,85 @@ namespace lfe::math {
 inline Quat toEigen(const WireQuat& q) { return Quat(q.w, q.x, q.y, q.z); }
 inline WireQuat toWire(const Quat& q) { return WireQuat{q.w(), q.x(), q.y(), q.z()}; }
 
-// Datum angles whose magnitudes sum to at most this [rad] take datumRotation's short series
-// (ROT-008): the models' corrections are tens of arcseconds (the seed's largest, 40" = 1.9e-4 rad),
-// so a flight table's three angles lie well inside it; larger angles take the general path.
+// Datum angles whose magnitudes sum to at most this [rad] take the short half-angle series
+// (ROT-008): the models' corrections are tens of arcseconds (the paper's largest, 40" = 1.9e-4
+// rad), so a flight table's three angles lie well inside it; larger angles take sinCosSmall.
 constexpr double kTinyDatumAngle_rad = 1.0e-3;
 
-// q_target_from_source for datum angles [yaw, roll, pitch] in rad. Three paths, by magnitude:
-// - |yaw| + |roll| + |pitch| <= kTinyDatumAngle_rad (the per-cycle case; so each is within it): the half-angle sines and cosines
-//   from the full angle a by the short series sin(a/2) = a (1/2 - a^2/48) and
-//   cos(a/2) = 1 + a^2 (-1/8 + a^2/384); the first omitted terms, a^5/3840 and a^6/46080, are
-//   below 2.7e-19 and 2.2e-23 at 1e-3 rad (ROT-008; docs/design/math.md);
-// - all half-angles within kSmallAngleMax_rad (a valid table bounds every angle to 1 degree,
-//   table.hpp kMaxAxisSumArcsec, so its half-angles stay below 0.0088 rad): sinCosSmall's
-//   polynomials, bit-identical to sinCosSmall but for the sign of a zero (ROT-007);
-// - otherwise sinCosSmall of each half-angle (which falls back to sinCos): any angle.
-// Yaw and roll are the two lanes of a GCC vector (lane-wise IEEE: SSE2 on x86-64, the same scalar
-// operations in the same order elsewhere), pitch a scalar. Inline: up to four run every cycle.
-typedef double Lanes2 __attribute__((vector_size(16)));
-typedef long long LaneIndex2 __attribute__((vector_size(16)));
-
-// A quaternion on two vector lanes in Eigen's storage order: (x, y), (z, w).
-struct QuatLanes {
-  Lanes2 xy, zw;
-};
-__attribute__((always_inline)) inline QuatLanes lanesOf(const Quat& q) {
-  return QuatLanes{Lanes2{q.x(), q.y()}, Lanes2{q.z(), q.w()}};
-}
-__attribute__((always_inline)) inline Quat quatOf(const QuatLanes& l) {
-  return Quat(l.zw[1], l.xy[0], l.xy[1], l.zw[0]);
-}
-
-// True when datumRotation takes the short series (ROT-008): one compare for the three angles, the
-// sum of their magnitudes (false for NaN).
+// True when the short series applies: one compare on the sum of the magnitudes (false for NaN).
 inline bool isTinyDatum(double yaw, double roll, double pitch) {
   return std::fabs(yaw) + std::fabs(roll) + std::fabs(pitch) <= kTinyDatumAngle_rad;
 }
 
-// The short series of ROT-008: the half-angle sines and cosines of yaw (z), roll (x) and pitch
-// (y), for angles that pass isTinyDatum. Yaw and roll on the two lanes, pitch a scalar.
-LFE_HOT_INLINE void tinyHalfAngles(double yaw, double roll, double pitch, double& sz, double& cz,
-                                   double& sx, double& cx, double& sy, double& cy) {
-  static constexpr Lanes2 kS0 = {0.5, 0.5}, kS1 = {-1.0 / 48.0, -1.0 / 48.0};
-  static constexpr Lanes2 kC0 = {1.0, 1.0}, kC1 = {-0.125, -0.125}, kC2 = {1.0 / 384.0, 1.0 / 384.0};
-  const Lanes2 a = {yaw, roll};
-  const Lanes2 z = a * a;
-  const Lanes2 s = a * (kS0 + z * kS1);
-  const Lanes2 c = kC0 + z * (kC1 + z * kC2);
-  const double zy = pitch * pitch;
-  sy = pitch * (0.5 + zy * (-1.0 / 48.0));
-  cy = 1.0 + zy * (-0.125 + zy * (1.0 / 384.0));
-  sz = s[0], sx = s[1];
-  cz = c[0], cx = c[1];
+// Sines and cosines of the three half-angles of a datum rotation.
+struct HalfAngles {
+  double sz, cz;  // yaw / 2 (about z)
+  double sx, cx;  // roll / 2 (about x)
+  double sy, cy;  // pitch / 2 (about y)
+};
+
+// sin(a/2), cos(a/2) by the short series of ROT-008: sin(a/2) = a (1/2 - a^2/48),
+// cos(a/2) = 1 + a^2 (-1/8 + a^2/384); the first omitted terms, a^5/3840 and a^6/46080, are below
+// 2.7e-19 and 2.2e-23 at 1e-3 rad.
+inline void tinyHalfAngle(double a, double& s, double& c) {
+  const double z = a * a;
+  s = a * (0.5 + z * (-1.0 / 48.0));
+  c = 1.0 + z * (-0.125 + z * (1.0 / 384.0));
 }
 
-LFE_HOT_INLINE Quat datumRotation(const double angles_rad[3]) {
+// The half-angle sines and cosines for datum angles [yaw, roll, pitch] in rad: the short series
+// when isTinyDatum holds (the per-cycle case), otherwise sinCosSmall of each half-angle (which
+// falls back to sinCos beyond kSmallAngleMax_rad): any angle.
+inline HalfAngles datumHalfAngles(const double angles_rad[3]) {
   const double yaw = angles_rad[0], roll = angles_rad[1], pitch = angles_rad[2];
-  double sz, cz, sx, cx, sy, cy;  // half-angle sines and cosines: yaw (z), roll (x), pitch (y)
-  // One compare for the three: the sum of the magnitudes (false for NaN).
+  HalfAngles h{};
   if (isTinyDatum(yaw, roll, pitch)) {
-    tinyHalfAngles(yaw, roll, pitch, sz, cz, sx, cx, sy, cy);
+    tinyHalfAngle(yaw, h.sz, h.cz);
+    tinyHalfAngle(roll, h.sx, h.cx);
+    tinyHalfAngle(pitch, h.sy, h.cy);
   } else {
-    const double hz = 0.5 * yaw, hx = 0.5 * roll, hy = 0.5 * pitch;
-    if (std::fabs(hz) <= kSmallAngleMax_rad && std::fabs(hx) <= kSmallAngleMax_rad &&
-        std::fabs(hy) <= kSmallAngleMax_rad) {
-      // sinCosSmall's polynomials. The coefficients as vector constants (one 16-byte load or
-      // memory operand each, instead of a scalar load and a broadcast per use); the same values,
-      // so the same bits.
-      static constexpr Lanes2 kS3 = {-1.0 / 5040.0, -1.0 / 5040.0}, kS2 = {1.0 / 120.0, 1.0 / 120.0},
-                              kS1 = {-1.0 / 6.0, -1.0 / 6.0};
-      static constexpr Lanes2 kC4 = {1.0 / 40320.0, 1.0 / 40320.0}, kC3 = {-1.0 / 720.0, -1.0 / 720.0},
-                              kC2 = {1.0 / 24.0, 1.0 / 24.0}, kC1 = {-0.5, -0.5}, kC0 = {1.0, 1.0};
-      const Lanes2 x = {hz, hx};
-      const Lanes2 z = x * x;
-      const Lanes2 s = x + x * (z * (kS1 + z * (kS2 + z * kS3)));
-      const Lanes2 c = kC0 + z * (kC1 + z * (kC2 + z * (kC3 + z * kC4)));
-      const double zy = hy * hy;
-      sy = hy + hy * (zy * (-1.0 / 6.0 + zy * (1.0 / 120.0 + zy * (-1.0 / 5040.0))));
-      cy = 1.0 + zy * (-0.5 + zy * (1.0 / 24.0 + zy * (-1.0 / 720.0 + zy * (1.0 / 40320.0))));
-      sz = s[0], sx = s[1];
-      cz = c[0], cx = c[1];
-    } else {
-      sinCosSmall(hz, sz, cz);
-      sinCosSmall(hx, sx, cx);
-      sinCosSmall(hy, sy, cy);
-    }
+    sinCosSmall(0.5 * yaw, h.sz, h.cz);
+    sinCosSmall(0.5 * roll, h.sx, h.cx);
+    sinCosSmall(0.5 * pitch, h.sy, h.cy);
   }
-  // p = qz(yaw) * qx(roll), written out (each factor has two non-zero components).
-  const double pw = cz * cx, px = cz * sx, py = sz * sx, pz = cx * sz;
+  return h;
+}
+
+// q_target_from_source for datum angles [yaw, roll, pitch] in rad: qz(yaw) qx(roll) qy(pitch),
+// written out (each factor has two non-zero components).
+inline Quat datumRotation(const double angles_rad[3]) {
+  const HalfAngles h = datumHalfAngles(angles_rad);
+  // p = qz(yaw) * qx(roll).
+  const double pw = h.cz * h.cx, px = h.cz * h.sx, py = h.sz * h.sx, pz = h.cx * h.sz;
   // q = p * qy(pitch).
-  return Quat(pw * cy - py * sy, px * cy - pz * sy, pw * sy + py * cy, pz * cy + px * sy);
+  return Quat(pw * h.cy - py * h.sy, px * h.cy - pz * h.sy, pw * h.sy + py * h.cy,
+              pz * h.cy + px * h.sy);
 }
 
 // Inverse of datumRotation for R_target_from_source (any angle; pitch/yaw via atan2, roll via
 // atan2(R21, sqrt(R01^2 + R11^2)) so that |roll| <= pi/2). Ground code uses this to form the
-// series Delta_source->target (seed 2.2: R = (R_target)^T R_source).
+// series Delta_source->target (the paper's section 2.2: R = (R_target)^T R_source).
 void datumAngles(const Mat3& R_target_from_source, double angles_rad[3]);
 
 // q_j2000_from_target = q_j2000_from_source * conj(q_target_from_source(angles)) (ROT-005).
 // With R = qz qx qy, conj(R) = conj(qy) conj(qx) conj(qz): the source attitude is turned back by
-// pitch, then roll, then yaw. For the per-cycle angles (isTinyDatum) each turn q * (c - s e_k),
-// e_k the unit quaternion of axis k, is written out on the two lanes (x, y), (z, w) of Eigen's
-// storage order (no quaternion product, no datumRotation):
-//   pitch (y): (x, y) c + (z, w) (s, -s),  (z, w) c - (x, y) (s, -s)
-//   roll  (x): (x, y) c - (w, z) s,        (z, w) c + (y, x) s
-//   yaw   (z): (x, y) c + (y, x) (-s, s),  (z, w) c + (w, z) (-s, s)
-// 12 lane products and 6 lane sums instead of datumRotation's 16 and 4 and the product's 16 and 12
-// (ROT-010: within a few ulp of the product form, docs/design/math.md): applyTinyDatumCorrection,
-// for angles known to pass isTinyDatum (the caller's precondition; the cycle knows it per datum set
-// from the table, model/fourier.hpp angleBoundRad, CMP-014). Larger angles take datumRotation and Eigen's product
-// written out (term for term in Eigen's order, signs of the
-// conjugate moved into the operations, so bit for bit Eigen's q * conj(d)).
-LFE_HOT_INLINE Quat applyTinyDatumCorrection(const Quat& q_j2000_from_source,
-                                             const double angles_rad[3]) {
-  const double yaw = angles_rad[0], roll = angles_rad[1], pitch = angles_rad[2];
-  double sz, cz, sx, cx, sy, cy;
-  tinyHalfAngles(yaw, roll, pitch, sz, cz, sx, cx, sy, cy);
-  const LaneIndex2 swap = {1, 0};
-  QuatLanes q = lanesOf(q_j2000_from_source);
-  {
-    const Lanes2 c = {cy, cy}, s = {sy, -sy};
-    const Lanes2 nxy = q.xy * c + q.zw * s;
-    q.zw = q.zw * c - q.xy * s;
-    q.xy = nxy;
-  }
-  {
-    const Lanes2 c = {cx, cx}, s = {sx, sx};
-    const Lanes2 nxy = q.xy * c - __builtin_shuffle(q.zw, swap) * s;
-    q.zw = q.zw * c + __builtin_shuffle(q.xy, swap) * s;
-    q.xy = nxy;
-  }
-  {
-    const Lanes2 c = {cz, cz}, s = {-sz, sz};
-    q.xy = q.xy * c + __builtin_shuffle(q.xy, swap) * s;
-    q.zw = q.zw * c + __builtin_shuffle(q.zw, swap) * s;
-  }
-  return quatOf(q);
-}
-
-// The same for any angles: the tiny path when isTinyDatum holds, otherwise the general one.
-LFE_HOT_INLINE Quat applyDatumCorrection(const Quat& q_j2000_from_source,
-                                         const double angles_rad[3]) {
-  if (isTinyDatum(angles_rad[0], angles_rad[1], angles_rad[2])) {
-    return applyTinyDatumCorrection(q_j2000_from_source, angles_rad);
-  }
-  const Quat d = datumRotation(angles_rad);
-  const double aw = q_j2000_from_source.w(), ax = q_j2000_from_source.x();
-  const double ay = q_j2000_from_source.y(), az = q_j2000_from_source.z();
-  const double dw = d.w(), dx = d.x(), dy = d.y(), dz = d.z();
-  // Eigen's a * b with b = (dw, -dx, -dy, -dz), the signs moved into the operations (exact:
-  // p - (-q) = p + q, -p + q = q - p, a (-b) = -(a b)), so the terms round as Eigen's do.
-  return Quat(((aw * dw + ax * dx) + ay * dy) + az * dz, ((ax * dw - aw * dx) - ay * dz) + az * dy,
-              ((ay * dw - aw * dy) - az * dx) + ax * dz, ((az * dw - aw * dz) - ax * dy) + ay * dx);
+// pitch, then roll, then yaw. Each turn q * (c - s e_k), e_k the unit quaternion of axis k, has a
+// factor with two non-zero components, so it is written out: 8 products and 4 sums per turn
+// instead of forming datumRotation and a full product (ROT-010).
+inline Quat applyDatumCorrection(const Quat& q_j2000_from_source, const double angles_rad[3]) {
+  const HalfAngles h = datumHalfAngles(angles_rad);
+  double w = q_j2000_from_source.w(), x = q_j2000_from_source.x();
+  double y = q_j2000_from_source.y(), z = q_j2000_from_source.z();
+  // Pitch: q * (cy - sy j).
+  double nw = w * h.cy + y * h.sy, nx = x * h.cy + z * h.sy;
+  double ny = y * h.cy - w * h.sy, nz = z * h.cy - x * h.sy;
+  // Roll: q * (cx - sx i).
+  w = nw * h.cx + nx * h.sx, x = nx * h.cx - nw * h.sx;
+  y = ny * h.cx - nz * h.sx, z = nz * h.cx + ny * h.sx;
+  // Yaw: q * (cz - sz k).
+  nw = w * h.cz + z * h.sz, nx = x * h.cz - y * h.sz;
+  ny = y * h.cz + x * h.sz, nz = z * h.cz - w * h.sz;
+  return Quat(nw, nx, ny, nz);
 }
 
 // Boresight (+Z of the sensor frame) expressed in the frame q maps into: the third column of R(q).

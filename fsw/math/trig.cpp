@@ -7,7 +7,7 @@
 #include <cmath>
 #include <limits>
 
-#include "common/poison.hpp"
+#include "common/portability.hpp"
 
 namespace lfe {
 namespace math {

@@ -33,10 +33,10 @@ void computeHarmonicsFromPhasor(double c1, double s1, int m, Harmonics& h);
 // angles_rad[k][axis] = (a0 + sum_{n=1..h.m} a_n cos(n u) + b_n sin(n u)) * kRadPerArcsec for each
 // of the count (<= kMaxSetsPerCycle) sets, straight from the table's storage (arcsec binary32, the
 // wire unit and type, so that a table dump re-encodes bit for bit). One pass over the harmonics
-// serves every set. The sum over the harmonics runs in binary32 on four lanes (harmonics rounded
-// once to binary32; lane l holds harmonics l + 1 and l + 5), reduced as (l0 + l2) + (l1 + l3),
-// widened, a0 added in double and converted by one multiplication (MDL-003, MDL-004: within
-// 7 x 2^-24 of the sum of |coefficients|; the order is written out in fourier_lanes.hpp).
+// serves every set. The sum over the harmonics runs in binary32, harmonic by harmonic (the
+// harmonics rounded once to binary32), then is widened, a0 added in double and the angle
+// converted by one multiplication (MDL-003, MDL-004: within (M + 3) x 2^-24 of the sum of
+// |coefficients|; docs/design/model.md). Coefficients above h.m are not read.
 void evaluateSets(const DatumSet* const* sets, int count, const Harmonics& h,
                   double (*angles_rad)[kAxisCount]);
 
@@ -44,12 +44,5 @@ void evaluateSets(const DatumSet* const* sets, int count, const Harmonics& h,
 // bit for bit, in one call (the cycle's entry point: the harmonics stay local) (MDL-007).
 void evaluateSetsFromPhasor(double c1, double s1, int m, const DatumSet* const* sets, int count,
                             double (*angles_rad)[kAxisCount]);
-
-// An upper bound [rad] of |yaw| + |roll| + |pitch| of evaluateSets' angles for the set over every
-// phase, rounding included: sum over the axes of |a0| + sum_{n=1..m} (|a_n| + |b_n|) (|cos|, |sin|
-// <= 1, also in binary32), converted, times 1 + 1e-6 for the evaluation's roundings (at most 7 in
-// binary32 on a lane path, 3 in double: below 4.3e-7 relative) and the bound's own (MDL-008). m is
-// clamped to 0..kMaxHarmonics as the evaluation does. NaN for non-finite coefficients.
-double angleBoundRad(const DatumSet& set, int m);
 
 }  // namespace lfe

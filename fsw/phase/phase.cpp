@@ -7,7 +7,7 @@
 
 #include "math/trig.hpp"
 
-#include "common/poison.hpp"
+#include "common/portability.hpp"
 
 namespace lfe {
 namespace {

@@ -2,7 +2,7 @@
 // two lookups per byte; a 3.3 kB table image takes a few microseconds).
 #include "table/crc32.hpp"
 
-#include "common/poison.hpp"
+#include "common/portability.hpp"
 
 namespace lfe {
 

@@ -13,7 +13,7 @@
 
 #include "table/crc32.hpp"
 
-#include "common/poison.hpp"
+#include "common/portability.hpp"
 
 namespace lfe {
 

@@ -3,7 +3,7 @@
 
 #include <cstring>
 
-#include "common/poison.hpp"
+#include "common/portability.hpp"
 #include "table/crc32.hpp"
 
 namespace lfe {

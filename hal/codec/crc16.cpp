@@ -3,7 +3,7 @@
 
 #include <array>
 
-#include "common/poison.hpp"
+#include "common/portability.hpp"
 
 namespace lfe::hal {
 namespace {

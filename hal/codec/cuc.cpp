@@ -1,7 +1,7 @@
 // CUC time code conversions. See cuc.hpp for the format and the round-trip properties.
 #include "codec/cuc.hpp"
 
-#include "common/poison.hpp"
+#include "common/portability.hpp"
 
 namespace lfe::hal {
 namespace {

@@ -3,7 +3,7 @@
 
 #include "codec/cuc.hpp"
 
-#include "common/poison.hpp"
+#include "common/portability.hpp"
 
 namespace lfe::hal {
 

@@ -4,7 +4,7 @@
 #include "codec/frame.hpp"
 #include "codec/space_packet.hpp"
 
-#include "common/poison.hpp"
+#include "common/portability.hpp"
 
 namespace lfe::hal {
 namespace {

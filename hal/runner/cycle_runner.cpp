@@ -2,7 +2,7 @@
 
 #include "codec/packets.hpp"
 #include "codec/space_packet.hpp"
-#include "common/poison.hpp"
+#include "common/portability.hpp"
 
 namespace lfe::hal {
 namespace {

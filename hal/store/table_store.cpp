@@ -4,7 +4,7 @@
 #include "codec/crc16.hpp"
 #include "codec/space_packet.hpp"
 
-#include "common/poison.hpp"
+#include "common/portability.hpp"
 
 namespace lfe::hal {
 

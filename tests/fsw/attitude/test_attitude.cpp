@@ -140,32 +140,36 @@ TEST(Attitude, AlignedSum) {
   CHECK(lfe::alignedSum(nullptr, 0).w() == 1.0);
 }
 
-// ATT-008: the pair attitude is the Hamilton product q([u v w]_J2000) * q_basis_from_body, formed on
-// two vector lanes from the geometry's lane constants: within 2 ulp of 1 per component of Eigen's
-// product of the same two factors (the order of the sums differs).
-TEST(Attitude, PairProductOnLanes) {
+// ATT-008: the pair attitude is q([u v w]_J2000) * conj(q([u v w]_body)), the rotation that maps
+// the nominal basis onto the measured one. Expected: Eigen's quaternion of the matrix
+// [u v w]_J2000 [u v w]_body^T, built from the same boresights with Eigen's cross product and
+// normalisation (an independent path: no Shepperd branch of ours, no quaternion product).
+TEST(Attitude, PairMapsTheBasis) {
   std::mt19937_64 rng(13);
   const Quat qa = install(0.7, 0.0, 0.2), qb = install(0.7, 1.9, -0.5);
   lfe::PairGeometry g;
   CHECK(lfe::makePairGeometry(lfe::math::boresightOf(qa), lfe::math::boresightOf(qb), g));
-  const Quat& c = g.q_basis_from_body;
-  const double want_lanes[8][2] = {{c.w(), c.x()}, {-c.x(), c.w()}, {-c.y(), c.z()}, {-c.z(), -c.y()},
-                                   {c.y(), c.z()}, {-c.z(), c.y()}, {c.w(), -c.x()}, {c.x(), c.w()}};
-  for (int i = 0; i < 8; ++i) {
-    DOUBLES_EQUAL(want_lanes[i][0], g.basis_lanes[i][0], 0.0);
-    DOUBLES_EQUAL(want_lanes[i][1], g.basis_lanes[i][1], 0.0);
-  }
+  const auto basis = [](const Vec3& b1, const Vec3& b2) {
+    lfe::Mat3 m;
+    m.col(0) = (b1 + b2).normalized();
+    m.col(1) = (b1 - b2).normalized();
+    m.col(2) = m.col(0).cross(m.col(1));
+    return m;
+  };
+  const lfe::Mat3 body = basis(lfe::math::boresightOf(qa), lfe::math::boresightOf(qb));
+  std::normal_distribution<double> tilt(0.0, 20.0 * M_PI / 648000.0);
   double worst = 0.0;
   for (int i = 0; i < 2000; ++i) {
     const Quat q_true = randomQuat(rng);
-    const Vec3 ba = lfe::math::boresightOf(q_true * qa), bb = lfe::math::boresightOf(q_true * qb);
+    // The second head tilted by up to a few tens of arcseconds: a measured basis that differs
+    // from the nominal one, as in flight.
+    const Quat dq = aa(std::fabs(tilt(rng)), Vec3(tilt(rng), tilt(rng), 1.0).normalized());
+    const Vec3 ba = lfe::math::boresightOf(q_true * qa), bb = lfe::math::boresightOf(q_true * dq * qb);
     lfe::PairAttitude pa;
     CHECK(lfe::pairAttitude(ba, bb, g, pa));
-    lfe::detail::Basis b{};
-    CHECK(lfe::detail::makeBasis(ba, bb, b));
-    const Quat want = lfe::detail::quatOfBasis(b) * c;  // Eigen's product
-    worst = std::fmax(worst, (want.coeffs() - pa.q_j2000_from_pair.coeffs()).cwiseAbs().maxCoeff());
+    const Quat want(lfe::Mat3(basis(ba, bb) * body.transpose()));
+    worst = std::fmax(worst, want.angularDistance(pa.q_j2000_from_pair));
   }
-  std::printf("\nATT-008 pair product on lanes vs Eigen's: max component difference %.3g\n", worst);
-  CHECK(worst <= 4.5e-16);
+  std::printf("\nATT-008 pair attitude vs Eigen's basis matrix: max angle %.3g rad\n", worst);
+  CHECK(worst <= 2e-15);
 }

@@ -190,13 +190,12 @@ TEST(Compensator, CorrectionsApplied) {
   CHECK_FALSE(o.flags & lfe::out_flags::kInternalCorrected);
 }
 
-// CMP-014: a set whose angles the table bounds within kTinyDatumAngle_rad takes the tiny correction
-// without a test of its angles: the same bits as a set that cannot be bounded so and is tested
-// each cycle. Expected values: the same cycle with a second table whose sets add a 600" sine term
-// (bound 3e-3 rad, so tested per cycle) that is exactly 0 at the epoch's phase u = 0 (sin 0 = 0),
-// so both tables give the same angles; the bounds by hand (25", 7" and 20" against 206"); and a
-// compensator given only the last table, against one that had others (and a refused image) first.
-TEST(Compensator, BoundedSetsSkipTheTest) {
+// CMP-014: the correction depends on the angles of this cycle only, not on what else a set could
+// reach: a table whose sets add a 600" sine term that is exactly 0 at the epoch's phase u = 0
+// (sin 0 = 0) gives the same bits. The three-head mode's list of sets is made once per installed
+// table: a compensator given only the last table against one that had others (and a refused
+// image) first. The corrections by hand.
+TEST(Compensator, PlanFollowsTheTable) {
   using lfe::SetId;
   const auto bitOf = [](SetId id) { return static_cast<unsigned>(1u << static_cast<unsigned>(id)); };
   lfe::CoefficientTable t = constTable(SetId::AB, 12.0, -8.0, 5.0);
@@ -213,9 +212,6 @@ TEST(Compensator, BoundedSetsSkipTheTest) {
   for (int k = 0; k < 2; ++k) {
     Rig r;
     install(r.comp, k == 0 ? t : wide);
-    // Only the table's own sets, and only those within 206": all three, then none.
-    CHECK_EQUAL(k == 0 ? (bitOf(SetId::AB) | bitOf(SetId::AC) | bitOf(SetId::Ext)) : 0u,
-                static_cast<unsigned>(r.comp.tinySetMask()));
     r.feedAll(kT0 - 2.0, kT0 + 0.3, 7u);
     r.comp.step(epoch, o[k]);
     CHECK(o[k].mode == lfe::Mode::ABC);
@@ -227,7 +223,7 @@ TEST(Compensator, BoundedSetsSkipTheTest) {
   DOUBLES_EQUAL((12.0 + 0.0 + 0.0) / 3.0 * kArcsec, o[0].internal_correction_rad[0], 1e-18);
   DOUBLES_EQUAL((5.0 - 7.0) / 3.0 * kArcsec, o[0].internal_correction_rad[2], 1e-18);
 
-  // Re-installation: the mask and the three-head plan follow the table. A second table with
+  // Re-installation: the three-head plan follows the table. A second table with
   // another reference (AC: sets AB and BC, no Ext) after `wide`, then a refused image (bad CRC),
   // must leave the compensator as one that only ever had the second table.
   lfe::CoefficientTable other = constTable(SetId::AB, -4.0, 3.0, 9.0);
@@ -245,7 +241,6 @@ TEST(Compensator, BoundedSetsSkipTheTest) {
       img[n - 1] = static_cast<uint8_t>(img[n - 1] ^ 0x01u);
       CHECK(r.comp.installTable(img, n) != lfe::TableStatus::Ok);
     }
-    CHECK_EQUAL(bitOf(SetId::AB), static_cast<unsigned>(r.comp.tinySetMask()));
     r.feedAll(kT0 - 2.0, kT0 + 0.3, 7u);
     r.comp.step(epoch + 0.05, again[k]);
     CHECK(again[k].mode == lfe::Mode::ABC);

@@ -82,24 +82,28 @@ TEST(Rotation, CorrectionComposition) {
   const Quat q_j2000_from_target = lfe::math::applyDatumCorrection(q_j2000_from_src, a);
   const Quat back = q_j2000_from_target * lfe::math::datumRotation(a);  // * q_target_from_src
   CHECK(lfe::math::angleBetween(back, q_j2000_from_src) < 1e-15);
-  // The written-out product is Eigen's q * conj(d) bit for bit (random attitudes and angles).
+  // The three turns against Eigen's product q * conj(d) of the same rotation, for angles up to
+  // 1 degree (a valid table's limit) and up to 0.3 rad: within 4 ulp of 1 per component.
   std::mt19937_64 rng(5);
   std::normal_distribution<double> n(0, 1);
-  std::uniform_real_distribution<double> angle(-0.017, 0.017);
-  for (int i = 0; i < 2000; ++i) {
-    const Quat q = Quat(n(rng), n(rng), n(rng), n(rng)).normalized();
-    const double b[3] = {angle(rng), angle(rng), angle(rng)};
-    if (lfe::math::isTinyDatum(b[0], b[1], b[2])) continue;  // the turns of ROT-010
-    const Quat got = lfe::math::applyDatumCorrection(q, b);
-    const Quat want = q * lfe::math::datumRotation(b).conjugate();
-    CHECK(std::memcmp(got.coeffs().data(), want.coeffs().data(), 4 * sizeof(double)) == 0);
+  double worst = 0.0;
+  for (double lim : {0.017, 0.3}) {
+    std::uniform_real_distribution<double> angle(-lim, lim);
+    for (int i = 0; i < 2000; ++i) {
+      const Quat q = Quat(n(rng), n(rng), n(rng), n(rng)).normalized();
+      const double b[3] = {angle(rng), angle(rng), angle(rng)};
+      const Quat got = lfe::math::applyDatumCorrection(q, b);
+      const Quat want = q * lfe::math::datumRotation(b).conjugate();
+      worst = std::fmax(worst, (got.coeffs() - want.coeffs()).cwiseAbs().maxCoeff());
+    }
   }
+  std::printf("\nROT-005 correction turns vs Eigen's product, large angles: max %.3g\n", worst);
+  CHECK(worst <= 4.0 * 2.220446049250313e-16);
 }
 
-// ROT-010: for angles that pass isTinyDatum the correction is the three sparse turns
-// (applyTinyDatumCorrection, which applyDatumCorrection then returns bit for bit), within 4 ulp of
-// 1 (8.9e-16) per component of Eigen's q * conj(datumRotation(angles)) of the same short series;
-// just outside the range the general path returns Eigen's product bit for bit.
+// ROT-010: for angles that pass isTinyDatum the correction (three turns from ROT-008's half-angle
+// series) is within 4 ulp of 1 (8.9e-16) per component of Eigen's q * conj(datumRotation(angles))
+// of the same series; just outside the range the sinCosSmall half-angles, within the same bound.
 TEST(Rotation, TinyCorrectionTurns) {
   std::mt19937_64 rng(17);
   std::normal_distribution<double> n(0, 1);
@@ -114,9 +118,7 @@ TEST(Rotation, TinyCorrectionTurns) {
     double a[3] = {total * f0, total * f1, total * (1.0 - f0 - f1)};
     for (double& v : a) v = share(rng) < 0.5 ? -v : v;
     if (!lfe::math::isTinyDatum(a[0], a[1], a[2])) continue;  // the sum rounded up past it
-    const Quat tiny = lfe::math::applyTinyDatumCorrection(q, a);
-    const Quat any = lfe::math::applyDatumCorrection(q, a);
-    CHECK(std::memcmp(tiny.coeffs().data(), any.coeffs().data(), 4 * sizeof(double)) == 0);
+    const Quat tiny = lfe::math::applyDatumCorrection(q, a);
     const Quat want = q * lfe::math::datumRotation(a).conjugate();
     worst = std::fmax(worst, (tiny.coeffs() - want.coeffs()).cwiseAbs().maxCoeff());
   }
@@ -124,18 +126,18 @@ TEST(Rotation, TinyCorrectionTurns) {
   CHECK(worst <= 4.0 * 2.220446049250313e-16);
   // By hand: a pure pitch p turns q = 1 to conj(qy(p)) = (cos p/2, 0, -sin p/2, 0).
   const double p[3] = {0.0, 0.0, 4e-4};
-  const Quat r = lfe::math::applyTinyDatumCorrection(Quat::Identity(), p);
+  const Quat r = lfe::math::applyDatumCorrection(Quat::Identity(), p);
   DOUBLES_EQUAL(std::cos(2e-4), r.w(), 1e-16);
   DOUBLES_EQUAL(-std::sin(2e-4), r.y(), 1e-19);
   DOUBLES_EQUAL(0.0, r.x(), 0.0);
   DOUBLES_EQUAL(0.0, r.z(), 0.0);
-  // Just outside: the general path, bit for bit Eigen's product.
+  // Just outside: the sinCosSmall half-angles, the same turns.
   const double out[3] = {6e-4, -3e-4, 1.5e-4};
   CHECK(!lfe::math::isTinyDatum(out[0], out[1], out[2]));
   const Quat q = Quat(0.3, -0.5, 0.7, 0.1).normalized();
   const Quat got = lfe::math::applyDatumCorrection(q, out);
   const Quat want = q * lfe::math::datumRotation(out).conjugate();
-  CHECK(std::memcmp(got.coeffs().data(), want.coeffs().data(), 4 * sizeof(double)) == 0);
+  CHECK((got.coeffs() - want.coeffs()).cwiseAbs().maxCoeff() <= 4.0 * 2.220446049250313e-16);
 }
 
 // ROT-006: boresightOf is the third column of R(q); angleBetween against Eigen's angularDistance.
@@ -153,8 +155,9 @@ TEST(Rotation, BoresightAndAngle) {
   DOUBLES_EQUAL(1e-9, lfe::math::angleBetween(Quat::Identity(), lfe::math::datumRotation(tiny)), 1e-22);
 }
 
-// ROT-007: datumRotation's vector path evaluates exactly sinCosSmall's polynomials: the result is
-// bit-identical to composing sinCosSmall's half-angle values by hand, over the kernel's range.
+// ROT-007: outside the short series' range datumRotation takes sinCosSmall of each half-angle: the
+// result is bit-identical to composing sinCosSmall's half-angle values by hand, over the kernel's
+// range and beyond it (where sinCosSmall falls back to sinCos).
 TEST(Rotation, DatumRotationMatchesSinCosSmall) {
   std::mt19937_64 rng(99);
   std::uniform_real_distribution<double> d(-2.0 * lfe::math::kSmallAngleMax_rad, 2.0 * lfe::math::kSmallAngleMax_rad);
@@ -177,8 +180,7 @@ TEST(Rotation, DatumRotationMatchesSinCosSmall) {
     const Quat q = lfe::math::datumRotation(a);
     const double got[4] = {q.w(), q.x(), q.y(), q.z()};
     for (int k = 0; k < 4; ++k) {
-      // Equal values; a zero may differ in sign only (the vector path has no -0 branch).
-      CHECK(std::memcmp(&got[k], &want[k], sizeof(double)) == 0 || (got[k] == 0.0 && want[k] == 0.0));
+      CHECK(std::memcmp(&got[k], &want[k], sizeof(double)) == 0);
     }
   }
 }

@@ -32,13 +32,13 @@ bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 // MDL-002 bound on the recurrence: |cos(n u) - cos_nu[n-1]| and |sin ...| <= n * this.
 constexpr double kHarmonicErrorPerOrder = 5.0e-16;
 // MDL-004 bound: |model - direct| <= this * (|a0| + sum |a_n| + |b_n|). The sums run in binary32
-// (unit roundoff 2^-24): each term a c carries the rounding of c to binary32 and of the product
-// (2 units), and each of the five additions on its way into the axis sum (three in its lane, two
-// in the reduction) adds at most 2^-24 of the sum of |terms|: 7 units of 2^-24 to first order.
-// The second-order terms (below 49 x 2^-48 = 1.7e-13), the double recurrence (MDL-002, <= 4e-15)
-// and the double a0 + S and conversion (~2e-16) are covered by the 1e-12. Derived, not measured:
-// the measurement is printed below.
-constexpr double kModelRelativeBound = 7.0 / 16777216.0 + 1.0e-12;
+// (unit roundoff u = 2^-24): each term a_n c_n + b_n s_n carries the rounding of c_n, s_n to
+// binary32, of the products and of their sum (3 u of |a_n| + |b_n|), and each of the M - 1
+// additions into the axis sum adds at most u of the sum of |terms|: (M + 2) u to first order, at
+// most 10 u for M = 8. The second-order terms (below 100 x 2^-48 = 3.6e-13), the double
+// recurrence (MDL-002, <= 4e-15) and the double a0 + S and conversion (~2e-16) are covered by the
+// 1e-12. Derived, not measured: the measurement is printed below.
+constexpr double kModelRelativeBound = (kMaxHarmonics + 2) / 16777216.0 + 1.0e-12;
 
 DatumSet randomSet(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> offset(-40.0, 40.0);     // [arcsec] seed Figs 7-9
@@ -67,9 +67,9 @@ TEST(Fourier, ArcsecFactorIsPiOver648000) {
 }
 #endif
 
-// MDL-003/MDL-004: each angle is the binary32 lane sums in the documented order, widened, a0 added
-// in double and converted by one multiplication with kRadPerArcsec (expected value: the same
-// operations written out here one scalar at a time, from the harmonics' double values).
+// MDL-003/MDL-004: each angle is the binary32 sum in the documented order, widened, a0 added in
+// double and converted by one multiplication with kRadPerArcsec (expected value: the same
+// operations written out here, from the harmonics' double values).
 TEST(Fourier, ConversionIsOneMultiplication) {
   std::mt19937_64 rng(11u);
   const DatumSet set = randomSet(rng);
@@ -81,84 +81,24 @@ TEST(Fourier, ConversionIsOneMultiplication) {
       double angles_rad[1][kAxisCount] = {};
       evaluateSets(sets, 1, h, angles_rad);
       for (int axis = 0; axis < kAxisCount; ++axis) {
-        // Lane l: harmonics n = l + 1 and l + 5 (index l, l + 4), ((a c + a c) + b s) + b s, with
-        // c, s rounded to binary32 and the terms above m zero; then (l0 + l2) + (l1 + l3).
+        // Harmonic by harmonic from +0: sum = sum + (a_n c_n + b_n s_n), with c, s rounded to
+        // binary32; the terms from m on are not added.
         const lfe::AxisCoefficients& co = set.axis[axis];
-        float c[kMaxHarmonics], sn[kMaxHarmonics], a[kMaxHarmonics], b[kMaxHarmonics];
-        for (int n = 0; n < kMaxHarmonics; ++n) {
-          c[n] = n < m ? static_cast<float>(h.cos_nu[n]) : 0.0f;
-          sn[n] = n < m ? static_cast<float>(h.sin_nu[n]) : 0.0f;
-          a[n] = n < m ? co.a_arcsec[n] : 0.0f;
-          b[n] = n < m ? co.b_arcsec[n] : 0.0f;
+        volatile float sum = 0.0f;  // volatile: every step rounded to binary32 as written
+        for (int n = 0; n < m; ++n) {
+          const float c = static_cast<float>(h.cos_nu[n]);
+          const float sn = static_cast<float>(h.sin_nu[n]);
+          const float ac = co.a_arcsec[n] * c;
+          const float bs = co.b_arcsec[n] * sn;
+          const float term = ac + bs;
+          sum = sum + term;
         }
-        float lane[4];
-        for (int l = 0; l < 4; ++l) {
-          const float t0 = a[l] * c[l];
-          const float t1 = a[l + 4] * c[l + 4];
-          const float t2 = b[l] * sn[l];
-          const float t3 = b[l + 4] * sn[l + 4];
-          lane[l] = ((t0 + t1) + t2) + t3;
-        }
-        const float sum = (lane[0] + lane[2]) + (lane[1] + lane[3]);
         const double want =
             (static_cast<double>(co.a0_arcsec) + static_cast<double>(sum)) * lfe::kRadPerArcsec;
         CHECK(sameBits(want, angles_rad[0][axis]));
       }
     }
   }
-}
-
-// MDL-008: angleBoundRad bounds |yaw| + |roll| + |pitch| of every evaluation (random sets, M =
-// 0..8, 2,000 phases each), is the plain sum of |coefficients| converted within its 1e-6 margin,
-// and reads no coefficient above M.
-TEST(Fourier, AngleBoundHolds) {
-  std::mt19937_64 rng(23u);
-  std::uniform_real_distribution<double> phase(0.0, lfe::math::kTwoPi);
-  for (int m = 0; m <= kMaxHarmonics; ++m) {
-    const DatumSet set = randomSet(rng);
-    const DatumSet* sets[1] = {&set};
-    const double bound = lfe::angleBoundRad(set, m);
-    double plain = 0.0;
-    for (int axis = 0; axis < kAxisCount; ++axis) {
-      plain += std::fabs(set.axis[axis].a0_arcsec);
-      for (int n = 0; n < m; ++n) {
-        plain += std::fabs(set.axis[axis].a_arcsec[n]) + std::fabs(set.axis[axis].b_arcsec[n]);
-      }
-    }
-    plain *= lfe::kRadPerArcsec;
-    // At least the evaluation's own error above the plain sum (MDL-004: 7 x 2^-24 + 1e-12 of it),
-    // and no more than the documented margin.
-    CHECK(bound >= plain * (1.0 + kModelRelativeBound) && bound <= plain * (1.0 + 1.1e-6));
-    for (int i = 0; i < 2000; ++i) {
-      Harmonics h{};
-      computeHarmonics(phase(rng), m, h);
-      double angles_rad[1][kAxisCount] = {};
-      evaluateSets(sets, 1, h, angles_rad);
-      CHECK(std::fabs(angles_rad[0][0]) + std::fabs(angles_rad[0][1]) + std::fabs(angles_rad[0][2]) <=
-            bound);
-    }
-    DatumSet high = set;
-    for (int axis = 0; axis < kAxisCount; ++axis) {
-      for (int n = m; n < kMaxHarmonics; ++n) high.axis[axis].a_arcsec[n] = 3.0e38f;
-    }
-    CHECK(sameBits(bound, lfe::angleBoundRad(high, m)));
-  }
-  // Every phase at once: a set whose terms all peak together (u = 0: cos n u = 1) reaches the
-  // plain sum, so the bound cannot be tighter than the margin.
-  DatumSet peak{};
-  for (int axis = 0; axis < kAxisCount; ++axis) {
-    peak.axis[axis].a0_arcsec = 10.0f;
-    for (int n = 0; n < kMaxHarmonics; ++n) peak.axis[axis].a_arcsec[n] = 5.0f;
-  }
-  const DatumSet* ps[1] = {&peak};
-  Harmonics h{};
-  computeHarmonics(0.0, kMaxHarmonics, h);
-  double angles_rad[1][kAxisCount] = {};
-  evaluateSets(ps, 1, h, angles_rad);
-  const double total = std::fabs(angles_rad[0][0]) + std::fabs(angles_rad[0][1]) + std::fabs(angles_rad[0][2]);
-  DOUBLES_EQUAL(3.0 * 50.0 * lfe::kRadPerArcsec, total, 1e-18);
-  CHECK(total <= lfe::angleBoundRad(peak, kMaxHarmonics));
-  CHECK(std::isnan(lfe::angleBoundRad(DatumSet{{{std::numeric_limits<float>::quiet_NaN(), {}, {}}, {}, {}}}, 1)));
 }
 
 // MDL-001: one sinCos gives harmonic 1 bit for bit; entries from m on are 0; m = 0 gives all 0.
@@ -283,7 +223,8 @@ TEST(Fourier, HarmonicRecurrenceErrorBounded) {
 #if LFE_TEST_HAVE_WIDE
 // MDL-004: the model equals direct evaluation with cosl/sinl for random coefficients, M = 0..8,
 // 20,000 values of u each (u in [0, 2 pi) plus some outside, as the phase may come unwrapped),
-// within 7 * 2^-24 of the sum of |coefficients| (binary32 sums); up to four sets evaluated together.
+// within (M + 2) * 2^-24 of the sum of |coefficients| (binary32 sums); up to four sets evaluated
+// together.
 TEST(Fourier, ModelMatchesDirectEvaluation) {
   std::mt19937_64 rng(2017u);
   std::uniform_real_distribution<double> phase(0.0, lfe::math::kTwoPi);
