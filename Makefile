@@ -1,6 +1,6 @@
 # Thin wrapper: the build is CMake (CMakePresets.json). Both targets install what they need.
 .PHONY: all deps target-deps build test target-test demo clean \
-        fuzz-deps fuzz fuzz-seeds asan-test coverage-deps coverage faults
+        fuzz-deps fuzz fuzz-smoke fuzz-seeds asan-test coverage-deps coverage faults clang-deps clang-test
 
 PRESET ?= host
 BUILD_DIR := build/host
@@ -34,6 +34,24 @@ fuzz: deps fuzz-deps
 	@cmake --preset fuzz >/dev/null
 	@cmake --build --preset fuzz
 	@./tests/fuzz/run.sh build/fuzz $(FUZZ_SECONDS)
+
+# CI's guard that the fuzz build keeps building: every target for FUZZ_SMOKE_SECONDS on its
+# committed corpus.
+FUZZ_SMOKE_SECONDS ?= 10
+fuzz-smoke: deps fuzz-deps
+	@cmake --preset fuzz >/dev/null
+	@cmake --build --preset fuzz
+	@./tests/fuzz/run.sh build/fuzz $(FUZZ_SMOKE_SECONDS)
+
+# The whole suite (every runner, the golden replay against GCC's reviewed output, the CLI
+# checks) built with clang-14 at the same warning set, -Werror.
+clang-deps:
+	@./toolchain/install-clang-deps.sh
+
+clang-test: deps clang-deps
+	@cmake --preset clang >/dev/null
+	@cmake --build --preset clang
+	@./tests/run.sh build/clang
 
 # Rewrites the committed seed corpora tests/fuzz/<target>/ from their generator (make_seeds.cpp).
 fuzz-seeds: build

@@ -15,7 +15,7 @@
 #                               the ground must compute the same datum as the board.
 add_library(lfe_eigen_config INTERFACE)
 target_compile_definitions(lfe_eigen_config INTERFACE EIGEN_DONT_VECTORIZE EIGEN_MPL2_ONLY)
-target_compile_options(lfe_eigen_config INTERFACE -ffp-contract=off -Wno-psabi)
+target_compile_options(lfe_eigen_config INTERFACE -ffp-contract=off)
 target_link_libraries(lfe_eigen_config INTERFACE Eigen3::Eigen)
 
 add_library(lfe_flight_options INTERFACE)
@@ -24,10 +24,7 @@ add_library(lfe_flight_options INTERFACE)
 target_compile_definitions(lfe_flight_options INTERFACE EIGEN_NO_MALLOC)
 target_compile_options(lfe_flight_options INTERFACE
   -fno-exceptions -fno-rtti -ffp-contract=off -fno-math-errno
-  -Wall -Wextra -Werror -Wshadow -Wconversion -Wsign-conversion -Wdouble-promotion
-  # GCC vectors (the model's two-lane sums) only pass between inline functions of one unit, never
-  # across an ABI boundary, so GCC's ABI note on targets without vector registers does not apply.
-  -Wno-psabi)
+  -Wall -Wextra -Werror -Wshadow -Wconversion -Wsign-conversion -Wdouble-promotion)
 
 # lfe_static_library(name sources...): a static library, or an interface library while a part of
 # the tree has no sources yet (so every configure succeeds). Sets LFE_SCOPE in the caller.

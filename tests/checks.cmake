@@ -48,3 +48,9 @@ add_test(NAME cli.evaluate
 add_test(NAME faults.campaign
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/faults_check.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
                  ${CMAKE_CURRENT_BINARY_DIR}/faults-out)
+
+# AUD-003: the flight sources themselves, for any compiler: no compiler-specific construct outside
+# fsw/common/portability.hpp, no libm transcendental, no heap (tests/audit_sources.py), and the
+# audit can fail (its self-test plants each kind of violation).
+add_test(NAME audit.sources COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/audit_sources.py ${PROJECT_SOURCE_DIR})
+add_test(NAME audit.sources_selftest COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/audit_sources.py --self-test)

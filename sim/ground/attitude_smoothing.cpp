@@ -25,7 +25,7 @@ Quat orbitFrame(const CameraPose& p) { return nadirAttitude(p.r_antenna_gcrs_m, 
 }  // namespace
 
 SmoothedAttitude::SmoothedAttitude(const PoseFunction& board, double t_c, const SmoothingOptions& o)
-    : t_centre_(t_c), half_(0.5 * o.window_s), delta_c_(Quat::Identity()) {
+    : half_(0.5 * o.window_s), delta_c_(Quat::Identity()) {
   const int k_half = static_cast<int>(std::floor(half_ / o.step_s + 1e-9));
   std::vector<double> x;
   std::vector<Quat> delta;

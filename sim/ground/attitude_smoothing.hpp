@@ -33,7 +33,7 @@ class SmoothedAttitude {
   const Vec3& residualRmsArcsec() const { return rms_arcsec_; }  // of the fit, per camera axis x, y, z
 
  private:
-  double t_centre_, half_;
+  double half_;  // [s] half the window: tau is scaled by it
   Quat delta_c_;
   std::vector<Vec3> coef_;  // per power of x = tau / half
   int samples_ = 0;
