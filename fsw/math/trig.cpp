@@ -130,6 +130,9 @@ struct Atan {
   double lo;
 };
 inline Atan atanUnit(double t) {
+  // t * 8 is in [0.75, 8] here: for x >= 0.5 the sum x + 0.5 is exact in binary64, so the
+  // truncation is round-half-up (a tie takes the upper eighth; |d| <= 1/16 either way).
+  // NOLINTNEXTLINE(bugprone-incorrect-roundings): exact for t * 8 >= 0.5 (above); lround is libm
   const int j = t < kAtanDirectMax ? 0 : static_cast<int>(t * 8.0 + 0.5);  // 0..8
   const double c = 0.125 * static_cast<double>(j);
   const double tc = t * c;

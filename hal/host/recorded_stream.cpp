@@ -106,6 +106,9 @@ bool RecordedStream::readFrame(Frame& out) {
     }
     resyncing_ = false;
     const size_t take = total <= avail ? total : avail;
+    // A mission APID's frame (fixed != 0) is not checked against avail above: a packet cut by the
+    // end of the file gets here (test_recorded_stream: truncated tail). cppcheck 2.10 misses that:
+    // cppcheck-suppress knownConditionTrueFalse ; false positive, see the two lines above
     if (take < total) {
       ++stats_.truncated_tail;
     }
@@ -152,9 +155,9 @@ bool RecordedStream::lookahead(size_t count) {
 
 void RecordedStream::deliverFront() {
   const bool gps = frame(delivered_).gps;
-  uint64_t& next = gps ? gps_next_ : star_next_;
   uint64_t& waiting = gps ? gps_waiting_ : star_waiting_;
   if (waiting == 0u) {
+    uint64_t& next = gps ? gps_next_ : star_next_;
     next = delivered_;  // the port's cursor jumps over the other port's packets to this one
   }
   ++waiting;
