@@ -1,6 +1,7 @@
 # Thin wrapper: the build is CMake (CMakePresets.json). Both targets install what they need.
 .PHONY: all deps target-deps build test target-test demo clean \
-        fuzz-deps fuzz fuzz-seeds asan-test coverage-deps coverage faults
+        fuzz-deps fuzz fuzz-seeds asan-test coverage-deps coverage faults \
+        lint-deps static-analysis
 
 PRESET ?= host
 BUILD_DIR := build/host
@@ -59,6 +60,16 @@ coverage: deps coverage-deps
 	@cmake --preset coverage >/dev/null
 	@cmake --build --preset coverage
 	@./tests/coverage.sh build/coverage
+
+# Static analysis of fsw/ and hal/ (docs/design/verification.md "Static analysis"): clang-tidy-14
+# (.clang-tidy) and cppcheck over the host compile database (configured, not built), then the MISRA
+# addon's rule counts as information. `N passed, M failed`; fails on any finding (but, for now, the
+# ones listed in tests/static_analysis/known-findings.txt for their owners: TEMPORARY).
+lint-deps:
+	@./toolchain/install-lint-deps.sh
+
+static-analysis: deps lint-deps
+	@./tests/static_analysis.sh
 
 demo: build
 	@./sim/scripts/demo.sh $(BUILD_DIR) build/demo
