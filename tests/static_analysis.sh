@@ -16,18 +16,6 @@ out=build/static-analysis
 run_misra=1
 [ "${1:-}" = "--no-misra" ] && run_misra=0
 
-# ---- TEMPORARY: GCC vector extensions in fsw/ (being removed on another branch) ---------------
-# clang-14 cannot parse GCC's __builtin_shuffle (fsw/math/rotation.hpp, fsw/model/fourier_lanes.hpp),
-# which nine of the 19 TUs include. TIDY_TEMP_SHIM is force-included into clang-tidy's parse only
-# and gives those calls their type, so every TU is analysed. Once the extensions are gone, empty
-# both variables and delete tests/static_analysis/gcc_builtin_shuffle.hpp.
-# TIDY_TEMP_EXCLUDE: TUs (paths from the repository root) left out of clang-tidy; the fallback if
-# the shim is emptied first: fsw/math/rotation.cpp fsw/attitude/attitude.cpp fsw/model/fourier.cpp
-# fsw/compensator/compensator.cpp fsw/uplink/table_service.cpp hal/codec/telecommands.cpp
-# hal/runner/cycle_runner.cpp hal/store/table_store.cpp hal/host/uplink_ports.cpp
-TIDY_TEMP_SHIM=tests/static_analysis/gcc_builtin_shuffle.hpp
-TIDY_TEMP_EXCLUDE=""
-# ---- end TEMPORARY ----------------------------------------------------------------------------
 
 for tool in clang-tidy-14 cppcheck python3; do
   command -v "$tool" >/dev/null || { echo "static-analysis: $tool missing (toolchain/install-lint-deps.sh)" >&2; exit 2; }
@@ -52,12 +40,9 @@ json.dump([db[os.path.realpath(os.path.join(root, f))] for f in files], open(dst
 EOF
 tidy_files=()
 for f in "${files[@]}"; do
-  case " $TIDY_TEMP_EXCLUDE " in *" $f "*) continue ;; esac
   tidy_files+=("$f")
 done
 echo "static-analysis: ${#files[@]} TUs of fsw/ and hal/ (clang-tidy: ${#tidy_files[@]}, cppcheck: ${#files[@]}), $jobs jobs"
-[ -n "$TIDY_TEMP_EXCLUDE" ] && echo "static-analysis: TEMPORARY clang-tidy exclusion: $TIDY_TEMP_EXCLUDE"
-[ -n "$TIDY_TEMP_SHIM" ] && echo "static-analysis: TEMPORARY clang-tidy shim for GCC's __builtin_shuffle: $TIDY_TEMP_SHIM"
 
 # TEMPORARY: findings in files this branch may not edit, for their owners to fix (one line per
 # finding, with the recommended fix). Empty the file once they are fixed: then any finding fails.
@@ -84,13 +69,11 @@ verdict() {
 # ---- clang-tidy: one process per TU, $jobs at a time; a finding in a header is printed once ----
 echo "== clang-tidy ($(clang-tidy-14 --version | grep -o 'version [0-9.]*')) =="
 t0=$(date +%s)
-shim_arg=()
-[ -n "$TIDY_TEMP_SHIM" ] && shim_arg=("--extra-arg=-include$root/$TIDY_TEMP_SHIM")
 export root out
 printf '%s\n' "${tidy_files[@]}" | xargs -P "$jobs" -I{} sh -c '
   log="$out/tidy/$(echo "$1" | tr / _).log"
   clang-tidy-14 -p "$out/db" --quiet --header-filter="^$root/(fsw|hal)/" "$@" >"$log" 2>&1
-  echo "rc=$?" >>"$log"' _ {} "${shim_arg[@]}" --extra-arg=-Wno-unknown-warning-option
+  echo "rc=$?" >>"$log"' _ {} --extra-arg=-Wno-unknown-warning-option
 grep -hE '^[^ ]+:[0-9]+:[0-9]+: (warning|error): ' "$out"/tidy/*.log | LC_ALL=C sort -u >"$out/clang-tidy.txt"
 tidy_n=$(wc -l <"$out/clang-tidy.txt")
 tidy_rc=0

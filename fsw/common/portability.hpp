@@ -9,7 +9,7 @@
 // Clang (both define __GNUC__ and honour `#pragma GCC poison`) any later use of these names is a
 // compile error. Fallback for any other compiler: nothing here; the same rules are enforced by
 // tests/audit_symbols.sh (the libraries' undefined symbols: only memset/memcpy/memmove) and by
-// tests/audit_sources.sh (no such identifier in fsw/ or hal/), which CI runs whatever compiler
+// tests/audit_sources.py (no such identifier in fsw/ or hal/), which CI runs whatever compiler
 // built the code. sqrt stays allowed: IEEE 754 requires it correctly rounded on every target.
 #pragma once
 

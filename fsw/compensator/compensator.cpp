@@ -89,6 +89,7 @@ CompensatorConfig defaultCompensatorConfig() {
 
 Compensator::Compensator()
     : config_(defaultCompensatorConfig()),
+      pair_geometry_(),
       configured_(false),
       table_(),
       has_table_(false),
@@ -181,6 +182,9 @@ Reject Compensator::ingestStar(const StarSample& sample) {
   }
   HeadHistory& hist = heads_[h];
   Reject reason = Reject::None;
+  // The checks in their documented order (docs/design/compensator.md): two of them give
+  // OutOfRange, in different places of the order.
+  // NOLINTNEXTLINE(bugprone-branch-clone)
   if ((sample.status & star_status::kAttitudeValid) == 0u) {
     reason = Reject::SensorInvalid;
   } else if (!std::isfinite(sample.t_s)) {
@@ -214,6 +218,8 @@ Reject Compensator::ingestStar(const StarSample& sample) {
 Reject Compensator::ingestGps(const GpsFix& fix) {
   Reject reason = Reject::None;
   OrbitPhase phase{0.0, 1.0, 0.0, 0.0};
+  // The checks in their documented order (docs/design/compensator.md): several give OutOfRange.
+  // NOLINTNEXTLINE(bugprone-branch-clone)
   if ((fix.status & gps_status::kFixValid) == 0u) {
     reason = Reject::SensorInvalid;
   } else if (!std::isfinite(fix.t_s)) {
@@ -410,14 +416,14 @@ void Compensator::step(double t_s, CycleOutput& out) {
   double u_rad = 0.0;
   const bool phase_ok = phaseAt(t_s, u_rad, flags);
   out.phase_rad = phase_ok ? u_rad : 0.0;
-  const CoefficientTable* table = nullptr;
+  const CoefficientTable* active = nullptr;  // the table applied this cycle, if any
   if (!has_table_) {
     flags |= out_flags::kNoTable;
   } else if (t_s < static_cast<double>(table_.valid_from_gps_s) ||
              !(t_s < static_cast<double>(table_.valid_until_gps_s))) {
     flags |= out_flags::kTableOutOfWindow;
   } else if (phase_ok) {
-    table = &table_;
+    active = &table_;
     out.table_id = table_.table_id;
   }
 
@@ -426,28 +432,28 @@ void Compensator::step(double t_s, CycleOutput& out) {
   SetPlan local_plan;
   const SetPlan* plan = &abc_plan_;
   double angles_rad[kMaxSetsPerCycle][kAxisCount];
-  if (table == nullptr || used == 0u) {
+  if (active == nullptr || used == 0u) {
     local_plan = emptyPlan();
     plan = &local_plan;
   } else {
     if (used != 7u || pair_mask != 7u) {
-      planSets(*table, used, pair_mask, local_plan);
+      planSets(*active, used, pair_mask, local_plan);
       plan = &local_plan;
     }
     const DatumSet* set[kMaxSetsPerCycle];
     for (int k = 0; k < kMaxSetsPerCycle; ++k) {
-      set[k] = &table->sets[plan->id[k] & (kSetCount - 1)];  // entries from count on are not read
+      set[k] = &active->sets[plan->id[k] & (kSetCount - 1)];  // entries from count on are not read
     }
     // Harmonic 1 = (cos u, sin u): one sinCos of the time phase, or the GPS fix's phasor turned
     // to the epoch (no sinCos of u per cycle); the model's harmonics follow from it.
     double cos_u = 1.0;
     double sin_u = 0.0;
-    if (table->phase_source == PhaseSource::Time) {
+    if (active->phase_source == PhaseSource::Time) {
       math::sinCos(u_rad, sin_u, cos_u);
     } else {
       propagatePhasor(gps_phase_, t_s - gps_t_s_, cos_u, sin_u);
     }
-    evaluateSetsFromPhasor(cos_u, sin_u, table->harmonics, set, plan->count, angles_rad);
+    evaluateSetsFromPhasor(cos_u, sin_u, active->harmonics, set, plan->count, angles_rad);
   }
   const int mode_idx = plan->mode_idx;
   const int ext_idx = plan->ext_idx;
@@ -499,7 +505,7 @@ void Compensator::step(double t_s, CycleOutput& out) {
   Quat q_j2000_from_cam = q_j2000_from_ref;
   if (used != 0u) {
     flags |= out_flags::kAttitudeValid;
-    if (table != nullptr) {
+    if (active != nullptr) {
       flags |= calibrated ? out_flags::kInternalCorrected : out_flags::kModeUncalibrated;
     }
     if (ext_idx >= 0) {

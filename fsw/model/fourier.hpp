@@ -35,7 +35,7 @@ void computeHarmonicsFromPhasor(double c1, double s1, int m, Harmonics& h);
 // wire unit and type, so that a table dump re-encodes bit for bit). One pass over the harmonics
 // serves every set. The sum over the harmonics runs in binary32, harmonic by harmonic (the
 // harmonics rounded once to binary32), then is widened, a0 added in double and the angle
-// converted by one multiplication (MDL-003, MDL-004: within (M + 3) x 2^-24 of the sum of
+// converted by one multiplication (MDL-003, MDL-004: within (M + 2) x 2^-24 of the sum of
 // |coefficients|; docs/design/model.md). Coefficients above h.m are not read.
 void evaluateSets(const DatumSet* const* sets, int count, const Harmonics& h,
                   double (*angles_rad)[kAxisCount]);

@@ -53,7 +53,7 @@ static_assert(kOffReserved + kReservedSize == kOffT0, "header layout");
 // The double nearest 2 pi (0x401921FB54442D18), written as a literal: no libm on board.
 constexpr double kTwoPi = 6.283185307179586;
 
-constexpr uint64_t kExponentMask = 0x7FF0000000000000ull;
+constexpr uint64_t kExponentMask = 0x7FF0000000000000ULL;
 constexpr uint32_t kExponentMask32 = 0x7F800000u;
 
 uint16_t getU16(const uint8_t* p) {
@@ -83,7 +83,7 @@ void putU32(uint8_t* p, uint32_t v) {
 
 void putU64(uint8_t* p, uint64_t v) {
   putU32(p, static_cast<uint32_t>(v >> 32));
-  putU32(p + 4, static_cast<uint32_t>(v & 0xFFFFFFFFull));
+  putU32(p + 4, static_cast<uint32_t>(v & 0xFFFFFFFFULL));
 }
 
 // An IEEE-754 value as the unsigned integer of its width and back (memcpy: no type punning).
@@ -251,6 +251,8 @@ TableStatus decodeTable(const uint8_t* image, size_t length, CoefficientTable& o
   // Fill the decoded form (absent sets and harmonics beyond M stay +0.0).
   const uint8_t harmonics = image[kOffHarmonics];
   const uint8_t set_mask = image[kOffSetMask];
+  // All-zero bits are +0.0 in IEEE 754 (every target of this code), and the padding is zeroed too.
+  // cppcheck-suppress memsetClassFloat
   std::memset(&out, 0, sizeof out);
   out.table_id = getU16(image + kOffTableId);
   out.created_gps_s = getU32(image + kOffCreated);

@@ -171,8 +171,7 @@ constexpr uint8_t kStatusHasActive = 0x01u, kStatusExpired = 0x02u, kStatusPendi
 size_t encodeStatusTm(const StatusTm& in, uint8_t* buf, size_t cap) {
   if (!beginPacket(buf, cap, kStatusTmBytes, kApidTableStatus, in.seq_count, in.t_s)) return 0;
   const TableServiceStatus& s = in.status;
-  uint8_t flags = 0;
-  flags = static_cast<uint8_t>(flags | (s.has_active ? kStatusHasActive : 0u));
+  uint8_t flags = static_cast<uint8_t>(s.has_active ? kStatusHasActive : 0u);
   flags = static_cast<uint8_t>(flags | (s.active_expired ? kStatusExpired : 0u));
   flags = static_cast<uint8_t>(flags | (s.activation_pending ? kStatusPending : 0u));
   flags = static_cast<uint8_t>(

@@ -190,7 +190,7 @@ TEST(Compensator, CorrectionsApplied) {
   CHECK_FALSE(o.flags & lfe::out_flags::kInternalCorrected);
 }
 
-// CMP-014: the correction depends on the angles of this cycle only, not on what else a set could
+// CMP-004: the correction depends on the angles of this cycle only, not on what else a set could
 // reach: a table whose sets add a 600" sine term that is exactly 0 at the epoch's phase u = 0
 // (sin 0 = 0) gives the same bits. The three-head mode's list of sets is made once per installed
 // table: a compensator given only the last table against one that had others (and a refused
