@@ -7,6 +7,7 @@ PACKAGES=(
   qemu-system-arm                                                           # mps2-an500 board
   g++-powerpc-linux-gnu                                                     # PowerPC 750, static
   qemu-user                                                                 # qemu-ppc
-  dpkg-dev                                                                  # apt-get source (CppUTest for the targets)
+  dpkg-dev                                                                  # apt-get source (CppUTest, qemu's plugin header)
+  libglib2.0-dev pkg-config xz-utils                                        # the TCG counting plugin (make target-perf)
 )
 exec "$(dirname "$0")/apt-ensure.sh" "${PACKAGES[@]}"
