@@ -54,3 +54,9 @@ if(LFE_WITH_GROUND)
   target_link_libraries(lfe-ground PRIVATE lfe_sim_ground)
   target_compile_options(lfe-ground PRIVATE -Wall -Wextra -Werror)
 endif()
+
+# lfe-perf: the cycle between two markers, for exact instruction counts under qemu (make
+# target-perf, docs/design/performance.md); reference_cycle.cpp is the straightforward baseline.
+add_executable(lfe-perf bench/lfe_perf.cpp bench/reference_cycle.cpp ${LFE_TARGET_STARTUP})
+target_link_libraries(lfe-perf PRIVATE lfe_sim_core)
+target_compile_options(lfe-perf PRIVATE -Wall -Wextra -Werror)
