@@ -1,5 +1,5 @@
 # Thin wrapper: the build is CMake (CMakePresets.json). Both targets install what they need.
-.PHONY: all deps target-deps build test target-test demo clean \
+.PHONY: all deps target-deps build test target-test target-perf demo clean \
         fuzz-deps fuzz fuzz-seeds asan-test coverage-deps coverage faults
 
 PRESET ?= host
@@ -23,6 +23,12 @@ target-deps:
 # Flight targets under emulation: golden replay bit for bit on Cortex-M7 and PowerPC 750.
 target-test: deps target-deps
 	@./tests/targets/run.sh
+
+# Exact instruction counts of the cycle on the emulated flight processors (TCG plugin built from
+# Debian's qemu source, markers in sim/bench/lfe_perf.cpp), the straightforward baseline, the host's
+# callgrind figure: build/targets/perf.json, merged into report.json (docs/design/performance.md).
+target-perf: deps target-deps
+	@./tests/targets/perf.py
 
 # Verification builds (docs/design/verification.md), each in its own build directory.
 # libFuzzer targets (clang-14): FUZZ_SECONDS per target, fails on any finding.
