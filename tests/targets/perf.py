@@ -192,10 +192,15 @@ def exactness(target, elf, plugin, syms, out):
         res[n] = {"plugin_interval": parts["spin"][0], "empty_raw": k, "trace_spin_insns": traced}
     d_plugin = res[3000]["plugin_interval"] - res[1000]["plugin_interval"]
     d_trace = res[3000]["trace_spin_insns"] - res[1000]["trace_spin_insns"]
-    return {"ok": d_plugin == d_trace and d_plugin > 0, "plugin_difference": d_plugin,
-            "trace_difference": d_trace, "runs": {str(n): v for n, v in res.items()},
+    # The interval also holds the call's own setup (argument, branch): the same few instructions
+    # for both N.
+    setup = {v["plugin_interval"] - v["trace_spin_insns"] for v in res.values()}
+    ok = d_plugin == d_trace and d_plugin > 0 and len(setup) == 1 and 0 < min(setup) <= 4
+    return {"ok": ok, "plugin_difference": d_plugin, "trace_difference": d_trace,
+            "call_setup_insns": sorted(setup), "runs": {str(n): v for n, v in res.items()},
             "how": "lfe-perf spin 1000 / 3000: plugin interval counts vs qemu -singlestep -d exec,nochain "
-                   "-dfilter <lfe_perf_spin> executed instructions; differences must be equal"}
+                   "-dfilter <lfe_perf_spin> executed instructions; the differences must be equal and each "
+                   "interval exceed the traced spin by the same call setup (argument + branch)"}
 
 
 def callgrind_host(out):
@@ -265,7 +270,8 @@ def main():
         ex = exactness(target, elf, plugin, syms, out)
         note(ex["ok"], f"{target}: exactness check {ex}")
         log(f"-- exactness: spin 3000 - spin 1000 = {ex.get('plugin_difference')} (plugin) vs "
-            f"{ex.get('trace_difference')} (qemu exec trace) {'ok' if ex['ok'] else 'DIFFER'}")
+            f"{ex.get('trace_difference')} (qemu exec trace), call setup {ex.get('call_setup_insns')} "
+            f"{'ok' if ex['ok'] else 'DIFFER'}")
         cp = out / f"{target}-perf.counts"
         r, counts, summary = plugin_run(target, elf, plugin, syms, ["run", str(a.cycles)], cp)
         (out / f"{target}-perf.stdout").write_text(r.stdout + r.stderr)
