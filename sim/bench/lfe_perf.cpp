@@ -394,7 +394,11 @@ bool runRunner(int n, bool stress) {
       comp.installTable(stress ? g.img_stress : g.img, stress ? g.len_stress : g.len) != lfe::TableStatus::Ok) {
     return false;
   }
-  lfe::hal::CycleRunner runner(comp, star, gps, sink, g.s.mission.diagnostics_every_n);
+  // Static, as on board: its packet buffer's address (and so memcpy's alignment paths) must not
+  // depend on the stack, which under qemu-ppc moves with the environment's size.
+  static lfe::hal::CycleRunner runner_nominal(comps[0], star, gps, sink, g.s.mission.diagnostics_every_n);
+  static lfe::hal::CycleRunner runner_stress(comps[1], star, gps, sink, g.s.mission.diagnostics_every_n);
+  lfe::hal::CycleRunner& runner = stress ? runner_stress : runner_nominal;
   runner.attachTableService(svc, tc, nullptr);
   lfe::CycleOutput out{};
   StressTally tally;

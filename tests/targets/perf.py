@@ -128,7 +128,9 @@ def qemu_cmd(target, elf, args, extra):
 def plugin_run(target, elf, plugin, syms, args, counts_path):
     extra = ["-plugin", f"{plugin},begin={syms['lfe_perf_begin'][0]:#x},end={syms['lfe_perf_end'][0]:#x},"
                         f"out={counts_path}"]
-    r = run(qemu_cmd(target, elf, args, extra), timeout=900)
+    # A fixed environment: qemu-ppc hands the host's to the guest, whose stack (and the alignment of
+    # anything on it) would otherwise move with it.
+    r = run(qemu_cmd(target, elf, args, extra), timeout=900, env={"PATH": os.environ.get("PATH", "/usr/bin:/bin")})
     counts = []
     summary = ""
     if counts_path.exists():
