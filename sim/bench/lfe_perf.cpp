@@ -469,7 +469,11 @@ bool setup(int n) {
   if (g.len == 0 || g.len_stress == 0 || len2 == 0) return false;
   // The uplink from 0.55 N, one TC every 4 cycles (the activation lands inside the GPS outage).
   const int first = static_cast<int>(0.55 * n);
-  return prepareUplink(g_uplink_image, len2, 2, first, 4, g.t) && first + 4 * g_n_tcs < n;
+  if (!prepareUplink(g_uplink_image, len2, 2, first, 4, g.t) || first + 4 * g_n_tcs >= n) return false;
+  std::printf("uplink: image_octets=%u loads=%d of <= %u octets, then validate, activate, dump, status; "
+              "one TC every 4 cycles from cycle %d\n",
+              static_cast<unsigned>(len2), g_n_tcs - 4, static_cast<unsigned>(kLoadSegment), first);
+  return true;
 }
 
 int runAll(int n) {

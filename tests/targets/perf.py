@@ -284,7 +284,7 @@ def main():
             continue
         note(r.returncode == 0, f"{target}: lfe-perf run checks (see {out.name}/{target}-perf.stdout)")
         for line in r.stdout.splitlines():
-            if line.split(":")[0] in SCENARIOS + ["runner_stress_tm"]:
+            if line.split(":")[0] in SCENARIOS + ["runner_stress_tm", "uplink"]:
                 log("   " + line)
         sc = {name: stats(parts[name]) for name in SCENARIOS}
         base = re.search(r"max_angle_to_compensator_rad=(\S+)", r.stdout)
