@@ -32,6 +32,10 @@ add_test(NAME cli.ground_internal
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ground_cli_check.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
                  ${CMAKE_CURRENT_BINARY_DIR}/ground-cli-out)
 
+# PRF-003, PRF-004 (docs/design/performance.md): lfe-perf's scenarios on the host: the baseline
+# agrees with the compensator, the stress run takes every slow path, the runner is bit-identical.
+add_test(NAME bench.perf COMMAND lfe-perf run 2000)
+
 # BEN-001: lfe-bench replay runs (a short replay) and prints its one result line.
 add_test(NAME bench.replay
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_replay_check.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
