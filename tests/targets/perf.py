@@ -5,9 +5,11 @@ For each target (cortex-m7: qemu-system-arm -M mps2-an500 with semihosting; ppc7
   1. builds lfe-perf (sim/bench/lfe_perf.cpp, sim/bench/reference_cycle.cpp) in the preset's build
      directory (configured with `cmake --preset` only when it has never been), and the TCG plugin
      (toolchain/qemu-plugin-build.sh: toolchain/qemu-plugin/lfe_count.c, cached under build/);
-  2. exactness check: `lfe-perf spin N` for two N under the plugin and under qemu's own trace
+  2. exactness checks: `lfe-perf spin N` for two N under the plugin and under qemu's own trace
      (-singlestep -d exec,nochain -dfilter over lfe_perf_spin): the plugin's difference of the two
-     interval counts must equal the trace's difference of executed spin instructions;
+     interval counts must equal the trace's difference of executed spin instructions; and the
+     whole run of step 3 repeated with -singlestep (one instruction per translation block) must
+     give every interval the same count;
   3. `lfe-perf run N` under the plugin, markers' addresses from the ELF (nm); the raw count of every
      interval minus the raw count of an empty interval (the markers' constant share: all empty
      intervals must agree) gives the instructions executed between lfe_perf_begin() returning and
@@ -125,8 +127,8 @@ def qemu_cmd(target, elf, args, extra):
     return ["qemu-ppc"] + extra + [str(elf)] + list(args)
 
 
-def plugin_run(target, elf, plugin, syms, args, counts_path):
-    extra = ["-plugin", f"{plugin},begin={syms['lfe_perf_begin'][0]:#x},end={syms['lfe_perf_end'][0]:#x},"
+def plugin_run(target, elf, plugin, syms, args, counts_path, qemu_opts=()):
+    extra = list(qemu_opts) + ["-plugin", f"{plugin},begin={syms['lfe_perf_begin'][0]:#x},end={syms['lfe_perf_end'][0]:#x},"
                         f"out={counts_path}"]
     # A fixed environment: qemu-ppc hands the host's to the guest, whose stack (and the alignment of
     # anything on it) would otherwise move with it.
@@ -283,6 +285,15 @@ def main():
                     f"{target}: counts ({len(counts)} intervals, layout {lay}); see {cp}"):
             continue
         note(r.returncode == 0, f"{target}: lfe-perf run checks (see {out.name}/{target}-perf.stdout)")
+        # The same run with one instruction per translation block: every interval's count must be
+        # the same (the count does not depend on how qemu cuts the code into blocks).
+        r1, counts1, _ = plugin_run(target, elf, plugin, syms, ["run", str(a.cycles)],
+                                    out / f"{target}-perf.singlestep.counts", ["-singlestep"])
+        same_tb = r1.returncode == 0 and counts1 == counts
+        note(same_tb, f"{target}: counts with -singlestep differ from the default translation blocks")
+        log(f"-- {len(counts1)} intervals with -singlestep (one instruction per TB): "
+            f"{'identical' if same_tb else 'DIFFERENT'}")
+        ex["singlestep_identical_intervals"] = same_tb
         for line in r.stdout.splitlines():
             if line.split(":")[0] in SCENARIOS + ["runner_stress_tm", "uplink"]:
                 log("   " + line)
@@ -324,11 +335,14 @@ def main():
         r = report.setdefault(target, {})
         for key in ("instructions_per_cycle_mean", "instructions_per_cycle_max",
                     "baseline_instructions_per_cycle_mean", "baseline_shared_harmonics_instructions_per_cycle_mean", "runner_instructions_per_cycle_mean",
-                    "runner_instructions_per_cycle_max", "wall_time_us_at_100mhz", "wall_time_assumption"):
+                    "runner_instructions_per_cycle_max", "wall_time_us_at_100mhz", "wall_time_us_at_100mhz_max",
+                    "wall_time_assumption"):
             r[key] = e[key]
         r["perf_details"] = "perf.json"
+    report.pop("x86_64_callgrind_instructions_per_cycle", None)  # an earlier version's top-level key
     if "x86_64_callgrind_instructions_per_cycle" in perf:
-        report["x86_64_callgrind_instructions_per_cycle"] = perf["x86_64_callgrind_instructions_per_cycle"]
+        report["x86-64"] = {"x86_64_callgrind_instructions_per_cycle": perf["x86_64_callgrind_instructions_per_cycle"],
+                            "command": perf["x86_64_callgrind"]["command"]}
     rp.write_text(json.dumps(report, indent=2) + "\n")
 
     log("")
