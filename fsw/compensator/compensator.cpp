@@ -69,6 +69,25 @@ bool isUnit(const WireQuat& q) {
   return std::isfinite(n2) && std::fabs(n2 - 1.0) <= kQuatConfigTolerance;
 }
 
+// Every field of a cycle's output 0 (the output of a cycle without an epoch).
+void clearOutput(CycleOutput& out) {
+  out.t_s = 0.0;
+  out.q_j2000_from_cam = WireQuat{0.0, 0.0, 0.0, 0.0};
+  out.mode = Mode::None;
+  out.flags = 0;
+  out.table_id = 0;
+  out.phase_rad = 0.0;
+  out.extrapolated_mask = 0;
+  out.iba_valid_mask = 0;
+  for (int i = 0; i < kPairCount; ++i) {
+    out.iba_deviation_rad[i] = 0.0;
+  }
+  for (int i = 0; i < kAxisCount; ++i) {
+    out.internal_correction_rad[i] = 0.0;
+    out.external_correction_rad[i] = 0.0;
+  }
+}
+
 }  // namespace
 
 CompensatorConfig defaultCompensatorConfig() {
@@ -209,7 +228,8 @@ Reject Compensator::ingestStar(const StarSample& sample) {
     k = (hist.first + hist.n) % kHistory;
     ++hist.n;
   }
-  hist.slot[k] = Sample{sample.t_s, sample.q_j2000_from_sensor};
+  hist.slot[k].t_s = sample.t_s;
+  hist.slot[k].q_j2000_from_sensor = sample.q_j2000_from_sensor;
   hist.newest_t_s = sample.t_s;
   ++counters_.accepted[h];
   return Reject::None;
@@ -357,19 +377,25 @@ void Compensator::planSets(const CoefficientTable& table, unsigned used, unsigne
 }
 
 void Compensator::step(double t_s, CycleOutput& out) {
-  out = CycleOutput{};  // every field 0
   ++counters_.cycles;
   if (!std::isfinite(t_s)) {
+    clearOutput(out);
     ++counters_.cycles_by_mode[0];  // no epoch: no attitude, and the time limits stay as they were
     return;
   }
-  out.t_s = t_s;
+  // The outputs are gathered in locals and each field of out is written once, at the end.
   uint16_t flags = 0;
+  uint8_t extrapolated_mask = 0;
+  // (Each set element by element: an aggregate's zero-initialisation may become a library call.)
+  double iba_deviation_rad[kPairCount];
+  double internal_rad[kAxisCount];
+  double external_rad[kAxisCount];
+  internal_rad[0] = 0.0, internal_rad[1] = 0.0, internal_rad[2] = 0.0;
+  external_rad[0] = 0.0, external_rad[1] = 0.0, external_rad[2] = 0.0;
 
   // 1. Align every head to the epoch (not normalised: the boresight divides by |q|^2).
   Quat q_sensor[kHeadCount];
-  // Only the aligned heads' entries (mask) are read; zeroed so that flow analysis sees them set.
-  Vec3 bore_j2000[kHeadCount] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  Vec3 bore_j2000[kHeadCount];  // only the aligned heads' entries (mask) are read
   unsigned mask = 0u;
   for (int h = 0; h < kHeadCount; ++h) {
     bool extrapolated = false;
@@ -377,7 +403,7 @@ void Compensator::step(double t_s, CycleOutput& out) {
       bore_j2000[h] = math::boresightOfScaled(q_sensor[h]);
       mask |= 1u << h;
       if (extrapolated) {
-        out.extrapolated_mask = static_cast<uint8_t>(out.extrapolated_mask | (1u << h));
+        extrapolated_mask = static_cast<uint8_t>(extrapolated_mask | (1u << h));
         flags |= out_flags::kExtrapolated;
       }
     }
@@ -389,16 +415,16 @@ void Compensator::step(double t_s, CycleOutput& out) {
   for (int p = 0; p < kPairCount; ++p) {
     const int h1 = static_cast<int>(kPairFirst[p]);
     const int h2 = static_cast<int>(kPairSecond[p]);
+    iba_deviation_rad[p] = 0.0;
     if (bit(mask, h1) && bit(mask, h2) &&
         pairAttitude(bore_j2000[h1], bore_j2000[h2], pair_geometry_[p], pair[p])) {
       pair_mask |= 1u << p;
-      out.iba_deviation_rad[p] = pair[p].deviation_rad;
+      iba_deviation_rad[p] = pair[p].deviation_rad;
       if (std::fabs(pair[p].deviation_rad) > config_.iba_alarm_rad) {
         flags |= out_flags::kIbaAlarm;
       }
     }
   }
-  out.iba_valid_mask = static_cast<uint8_t>(pair_mask);
 
   // 3. Mode: three heads fuse the pairs; two heads use their pair; one head (or a degenerate
   //    pair) the lowest available head alone.
@@ -410,12 +436,10 @@ void Compensator::step(double t_s, CycleOutput& out) {
     used = mask & (~mask + 1u);  // lowest set bit
   }
   const int used_heads = headCount(used);
-  out.mode = static_cast<Mode>(used);
 
   // 4. Table and phase. The table applies when installed, inside its window and with a phase.
   double u_rad = 0.0;
   const bool phase_ok = phaseAt(t_s, u_rad, flags);
-  out.phase_rad = phase_ok ? u_rad : 0.0;
   const CoefficientTable* active = nullptr;  // the table applied this cycle, if any
   if (!has_table_) {
     flags |= out_flags::kNoTable;
@@ -424,7 +448,6 @@ void Compensator::step(double t_s, CycleOutput& out) {
     flags |= out_flags::kTableOutOfWindow;
   } else if (phase_ok) {
     active = &table_;
-    out.table_id = table_.table_id;
   }
 
   // 5. The sets this cycle needs, evaluated in one call over one set of harmonics: the plan made
@@ -462,7 +485,7 @@ void Compensator::step(double t_s, CycleOutput& out) {
   // 6. Internal datum: this mode's datum onto the reference datum.
   Quat q_j2000_from_ref = Quat::Identity();
   if (used_heads == 3) {
-    double applied[3] = {0.0, 0.0, 0.0};  // sum of the pair corrections (the reference's is 0)
+    // internal_rad: first the sum of the pair corrections (the reference's is 0), then their mean.
     // The fused attitude up to its norm: the sign-aligned sum of the corrected pair attitudes
     // (attitude.hpp alignedSum); the rotations below are unit and the output is normalised once
     // at the end.
@@ -477,16 +500,16 @@ void Compensator::step(double t_s, CycleOutput& out) {
       if (k >= 0) {
         const double* a = angles_rad[k];
         corrected[n] = math::applyDatumCorrection(corrected[n], a);
-        applied[0] += a[0], applied[1] += a[1], applied[2] += a[2];
+        internal_rad[0] += a[0], internal_rad[1] += a[1], internal_rad[2] += a[2];
       }
       ++n;
     }
     q_j2000_from_ref = alignedSum(corrected, n);
     // Diagnostics: the fused attitude moved by the mean of the pair corrections (first order).
     const double inv_n = 1.0 / static_cast<double>(n);
-    out.internal_correction_rad[0] = applied[0] * inv_n;
-    out.internal_correction_rad[1] = applied[1] * inv_n;
-    out.internal_correction_rad[2] = applied[2] * inv_n;
+    internal_rad[0] *= inv_n;
+    internal_rad[1] *= inv_n;
+    internal_rad[2] *= inv_n;
   } else if (used_heads == 2) {
     q_j2000_from_ref = pair[pairOf(used)].q_j2000_from_pair;
   } else if (used_heads == 1) {
@@ -496,9 +519,9 @@ void Compensator::step(double t_s, CycleOutput& out) {
   if (mode_idx >= 0) {
     const double* a = angles_rad[mode_idx];
     q_j2000_from_ref = math::applyDatumCorrection(q_j2000_from_ref, a);
-    out.internal_correction_rad[0] += a[0];  // three heads: on top of the pairs' mean
-    out.internal_correction_rad[1] += a[1];
-    out.internal_correction_rad[2] += a[2];
+    internal_rad[0] += a[0];  // three heads: on top of the pairs' mean
+    internal_rad[1] += a[1];
+    internal_rad[2] += a[2];
   }
 
   // 7. External datum: reference -> camera; then flags.
@@ -510,7 +533,7 @@ void Compensator::step(double t_s, CycleOutput& out) {
     }
     if (ext_idx >= 0) {
       q_j2000_from_cam = math::applyDatumCorrection(q_j2000_from_ref, angles_rad[ext_idx]);
-      copy3(angles_rad[ext_idx], out.external_correction_rad);
+      copy3(angles_rad[ext_idx], external_rad);
       flags |= out_flags::kExternalCorrected;
       if (!(wrapTwoPi(u_rad - table_.ext_cover_start_rad) < table_.ext_cover_length_rad)) {
         flags |= out_flags::kExternalOutOfCoverage;
@@ -526,8 +549,17 @@ void Compensator::step(double t_s, CycleOutput& out) {
   // Unit to the last bit on the wire, one sign (w >= 0).
   const double inv = (q_j2000_from_cam.w() < 0.0 ? -1.0 : 1.0) / q_j2000_from_cam.norm();
   q_j2000_from_cam.coeffs() *= inv;
+  out.t_s = t_s;
   out.q_j2000_from_cam = math::toWire(q_j2000_from_cam);
+  out.mode = static_cast<Mode>(used);
   out.flags = flags;
+  out.table_id = active != nullptr ? active->table_id : 0u;
+  out.phase_rad = phase_ok ? u_rad : 0.0;
+  out.extrapolated_mask = extrapolated_mask;
+  out.iba_valid_mask = static_cast<uint8_t>(pair_mask);
+  copy3(iba_deviation_rad, out.iba_deviation_rad);
+  copy3(internal_rad, out.internal_correction_rad);
+  copy3(external_rad, out.external_correction_rad);
 
   have_epoch_ = true;
   last_epoch_s_ = t_s;

@@ -53,7 +53,7 @@ inline void tinyHalfAngle(double a, double& s, double& c) {
 // falls back to sinCos beyond kSmallAngleMax_rad): any angle.
 inline HalfAngles datumHalfAngles(const double angles_rad[3]) {
   const double yaw = angles_rad[0], roll = angles_rad[1], pitch = angles_rad[2];
-  HalfAngles h{};
+  HalfAngles h;  // every field set below
   if (isTinyDatum(yaw, roll, pitch)) {
     tinyHalfAngle(yaw, h.sz, h.cz);
     tinyHalfAngle(roll, h.sx, h.cx);

@@ -32,7 +32,7 @@ void computeHarmonics(double u_rad, int m, Harmonics& h) {
 
 void computeHarmonicsFromPhasor(double c1, double s1, int m, Harmonics& h) {
   h.m = clampHarmonics(m);
-  for (int n = 0; n < kMaxHarmonics; ++n) {
+  for (int n = h.m; n < kMaxHarmonics; ++n) {
     h.cos_nu[n] = 0.0;
     h.sin_nu[n] = 0.0;
   }
@@ -58,30 +58,57 @@ void computeHarmonicsFromPhasor(double c1, double s1, int m, Harmonics& h) {
   }
 }
 
+namespace {
+
+// One set's three angles: per axis the sum over the harmonics n = 1..m in binary32, harmonic by
+// harmonic from +0: sum = sum + (a_n cos(n u) + b_n sin(n u)) (MDL-004), then widened (exact), a0
+// added in double, one conversion to rad (MDL-003). c, s: the harmonics in binary32. The three
+// axes share one pass over the harmonics.
+inline void evaluateSet(const DatumSet& set, const float* c, const float* s, int m,
+                        double angles_rad[kAxisCount]) {
+  const AxisCoefficients& yaw = set.axis[0];
+  const AxisCoefficients& roll = set.axis[1];
+  const AxisCoefficients& pitch = set.axis[2];
+  float sum_yaw = 0.0f;
+  float sum_roll = 0.0f;
+  float sum_pitch = 0.0f;
+  for (int n = 0; n < m; ++n) {
+    sum_yaw += yaw.a_arcsec[n] * c[n] + yaw.b_arcsec[n] * s[n];
+    sum_roll += roll.a_arcsec[n] * c[n] + roll.b_arcsec[n] * s[n];
+    sum_pitch += pitch.a_arcsec[n] * c[n] + pitch.b_arcsec[n] * s[n];
+  }
+  angles_rad[0] = (static_cast<double>(yaw.a0_arcsec) + static_cast<double>(sum_yaw)) * kRadPerArcsec;
+  angles_rad[1] = (static_cast<double>(roll.a0_arcsec) + static_cast<double>(sum_roll)) * kRadPerArcsec;
+  angles_rad[2] = (static_cast<double>(pitch.a0_arcsec) + static_cast<double>(sum_pitch)) * kRadPerArcsec;
+}
+
+}  // namespace
+
 void evaluateSets(const DatumSet* const* sets, int count, const Harmonics& h,
                   double (*angles_rad)[kAxisCount]) {
   if (count < 0 || count > kMaxSetsPerCycle) {
     return;  // more than a cycle can need: nothing is evaluated
   }
   const int m = clampHarmonics(h.m);
-  // The harmonics rounded once to the coefficients' binary32 (MDL-004).
+  // The harmonics rounded once to the coefficients' binary32 (MDL-004); from m on 0 (unused).
   float c[kMaxHarmonics];
   float s[kMaxHarmonics];
   for (int n = 0; n < m; ++n) {
     c[n] = static_cast<float>(h.cos_nu[n]);
     s[n] = static_cast<float>(h.sin_nu[n]);
   }
+  for (int n = m; n < kMaxHarmonics; ++n) {
+    c[n] = 0.0f;
+    s[n] = 0.0f;
+  }
   for (int k = 0; k < count; ++k) {
-    for (int axis = 0; axis < kAxisCount; ++axis) {
-      const AxisCoefficients& x = sets[k]->axis[axis];
-      // In binary32, harmonic by harmonic: sum = sum + (a_n cos(n u) + b_n sin(n u)).
-      float sum = 0.0f;
-      for (int n = 0; n < m; ++n) {
-        sum += x.a_arcsec[n] * c[n] + x.b_arcsec[n] * s[n];
-      }
-      // Widened (exact), a0 added in double, one conversion to rad (MDL-003).
-      angles_rad[k][axis] =
-          (static_cast<double>(x.a0_arcsec) + static_cast<double>(sum)) * kRadPerArcsec;
+    // The same function either way; for the flight tables' M (all eight harmonics) with a
+    // constant bound, so that the compiler can unroll the sums and keep the harmonics in
+    // registers. The operations and their order are the same.
+    if (m == kMaxHarmonics) {
+      evaluateSet(*sets[k], c, s, kMaxHarmonics, angles_rad[k]);
+    } else {
+      evaluateSet(*sets[k], c, s, m, angles_rad[k]);
     }
   }
 }

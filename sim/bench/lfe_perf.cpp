@@ -37,10 +37,16 @@
 #include "table/table.hpp"
 #include "uplink/table_service.hpp"
 
-// ---- markers: noipa (no inlining, no interprocedural assumptions) and a compiler barrier each ----
-extern "C" __attribute__((noipa)) void lfe_perf_begin() { __asm__ volatile("" ::: "memory"); }
-extern "C" __attribute__((noipa)) void lfe_perf_end() { __asm__ volatile("" ::: "memory"); }
-extern "C" __attribute__((noipa)) void lfe_perf_spin(unsigned n) {
+// ---- markers: noipa (GCC: no inlining, no interprocedural assumptions; clang: noinline, which it
+// also honours across the unit) and a compiler barrier each ----
+#if defined(__clang__)
+#define LFE_PERF_MARKER __attribute__((noinline))
+#else
+#define LFE_PERF_MARKER __attribute__((noipa))
+#endif
+extern "C" LFE_PERF_MARKER void lfe_perf_begin() { __asm__ volatile("" ::: "memory"); }
+extern "C" LFE_PERF_MARKER void lfe_perf_end() { __asm__ volatile("" ::: "memory"); }
+extern "C" LFE_PERF_MARKER void lfe_perf_spin(unsigned n) {
   for (unsigned i = 0; i < n; ++i) __asm__ volatile("" ::: "memory");
 }
 

@@ -208,7 +208,7 @@ TEST(Compensator, PlanFollowsTheTable) {
     wide.sets[static_cast<int>(id)].axis[1].b_arcsec[0] = 600.0f;
   }
   const double epoch = kT0;  // t0: u = 0
-  lfe::CycleOutput o[2];
+  lfe::CycleOutput o[2]{};  // padding zero: compared as bytes below
   for (int k = 0; k < 2; ++k) {
     Rig r;
     install(r.comp, k == 0 ? t : wide);
@@ -230,7 +230,7 @@ TEST(Compensator, PlanFollowsTheTable) {
   other.reference = lfe::Pair::AC;
   other.set_mask = static_cast<uint8_t>(bitOf(SetId::AB) | bitOf(SetId::BC));
   other.sets[static_cast<int>(SetId::BC)].axis[0].a0_arcsec = 250.0f;  // 250" > 206": tested
-  lfe::CycleOutput again[2];
+  lfe::CycleOutput again[2]{};
   for (int k = 0; k < 2; ++k) {
     Rig r;
     if (k == 1) install(r.comp, wide);

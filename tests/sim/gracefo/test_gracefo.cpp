@@ -26,7 +26,6 @@ namespace gf = lfe::sim::gracefo;
 
 namespace {
 
-constexpr double kArcsec = M_PI / 648000.0;
 
 const char* const kYamlHead =
     "header:\n  non-standard_attributes:\n    epoch_time: 2000-01-01T12:00:00.00\n# End of YAML header\n";
