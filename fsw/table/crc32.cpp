@@ -17,8 +17,8 @@ constexpr uint32_t kNibble[16] = {
 
 }  // namespace
 
-uint32_t crc32(const uint8_t* data, size_t len) {
-  uint32_t crc = 0xFFFFFFFFu;
+uint32_t crc32Update(uint32_t reg, const uint8_t* data, size_t len) {
+  uint32_t crc = reg;
   if (data == nullptr) {
     len = 0;
   }
@@ -27,7 +27,9 @@ uint32_t crc32(const uint8_t* data, size_t len) {
     crc = (crc >> 4) ^ kNibble[crc & 0x0Fu];
     crc = (crc >> 4) ^ kNibble[crc & 0x0Fu];
   }
-  return crc ^ 0xFFFFFFFFu;
+  return crc;
 }
+
+uint32_t crc32(const uint8_t* data, size_t len) { return crc32Final(crc32Update(kCrc32Init, data, len)); }
 
 }  // namespace lfe

@@ -8,6 +8,7 @@
 // PowerPC, big- or little-endian).
 #include "table/table.hpp"
 
+#include <cstddef>
 #include <cstring>
 #include <limits>
 
@@ -103,8 +104,6 @@ void putF64(uint8_t* p, double d) { putU64(p, bitsOf(d)); }
 
 void putF32(uint8_t* p, Coefficient f) { putU32(p, bitCast<uint32_t>(f)); }
 
-Coefficient getF32(const uint8_t* p) { return bitCast<Coefficient>(getU32(p)); }
-
 bool isFiniteBits(uint64_t u) { return (u & kExponentMask) != kExponentMask; }
 
 bool isFiniteBits32(uint32_t u) { return (u & kExponentMask32) != kExponentMask32; }
@@ -135,166 +134,275 @@ size_t tableImageSize(int harmonics, int n_sets) {
   return kTableHeaderSize + static_cast<size_t>(n_sets) * values_per_set * kCoefficientSize + kTableCrcSize;
 }
 
-TableStatus validateTable(const uint8_t* image, size_t length, uint16_t* table_id) {
-  // 1. TooShort: not even a header and a CRC.
-  if (image == nullptr || length < kTableHeaderSize + kTableCrcSize) {
-    return TableStatus::TooShort;
-  }
-  // 2. BadMagic, 3. BadVersion.
-  if (getU32(image + kOffMagic) != kTableMagic) {
-    return TableStatus::BadMagic;
-  }
-  if (getU16(image + kOffVersion) != kTableFormatVersion) {
-    return TableStatus::BadVersion;
-  }
-  // 4. LengthMismatch: the length field against the bytes received.
-  const uint32_t image_length = getU32(image + kOffLength);
-  if (static_cast<size_t>(image_length) != length) {
-    return TableStatus::LengthMismatch;
-  }
-  // 5. BadHarmonicCount.
-  const uint8_t harmonics = image[kOffHarmonics];
-  if (harmonics > kMaxHarmonics) {
-    return TableStatus::BadHarmonicCount;
-  }
-  // 6. LengthMismatch: the length against what M and the set mask imply.
-  const uint8_t set_mask = image[kOffSetMask];
-  if (tableImageSize(harmonics, setCount(set_mask)) != length) {
-    return TableStatus::LengthMismatch;
-  }
-  // 7. BadCrc: CRC-32 over every byte before the trailer.
-  const size_t crc_offset = length - kTableCrcSize;
-  if (crc32(image, crc_offset) != getU32(image + crc_offset)) {
-    return TableStatus::BadCrc;
-  }
-  // 8. ReservedNonZero.
-  for (size_t i = 0; i < kReservedSize; ++i) {
-    if (image[kOffReserved + i] != 0u) {
-      return TableStatus::ReservedNonZero;
-    }
-  }
-  // 9. BadReference, 10. BadPhaseSource.
-  const uint8_t reference = image[kOffReference];
-  if (reference > static_cast<uint8_t>(Pair::BC)) {
-    return TableStatus::BadReference;
-  }
-  const uint8_t phase_source = image[kOffPhaseSource];
-  if (phase_source > static_cast<uint8_t>(PhaseSource::ArgumentOfLatitude)) {
-    return TableStatus::BadPhaseSource;
-  }
-  // 11. BadSetMask: the reference pair's own set is the identity and is never stored.
-  const Pair ref = static_cast<Pair>(reference);
-  if ((set_mask & setBit(setOf(ref))) != 0u) {
-    return TableStatus::BadSetMask;
-  }
-  // 12. BadWindow.
-  const uint32_t valid_from = getU32(image + kOffValidFrom);
-  const uint32_t valid_until = getU32(image + kOffValidUntil);
-  if (valid_until <= valid_from) {
-    return TableStatus::BadWindow;
-  }
+namespace {
 
-  // 13. NotFinite: any f64 of the header or f32 of the body (the body is f32 only).
-  bool finite = true;
-  const double t0 = readF64(image + kOffT0, finite);
-  const double omega0 = readF64(image + kOffOmega0, finite);
-  const double cover_start = readF64(image + kOffCoverStart, finite);
-  const double cover_length = readF64(image + kOffCoverLength, finite);
-  for (size_t off = kTableHeaderSize; off < crc_offset; off += kCoefficientSize) {
-    if (!isFiniteBits32(getU32(image + off))) {
-      finite = false;
+// One axis of the body at p (1 + 2M f32 in wire order a0, a1, b1, ..., aM, bM): the NotFinite
+// and CoefficientRange checks (|a0| + sum_n (|a_n| + |b_n|), each f32 widened to double (exact)
+// and summed in double in wire order, must not exceed kMaxAxisSumArcsec), and the decode into
+// out if given (harmonics beyond M +0.0). Returns false if a value is NaN or infinite (out is
+// then incomplete); in_range receives the range check.
+bool checkAxis(const uint8_t* p, unsigned harmonics, AxisCoefficients* out, bool& in_range) {
+  const uint32_t a0 = getU32(p);
+  if (!isFiniteBits32(a0)) return false;
+  double sum = absOf(static_cast<double>(bitCast<Coefficient>(a0)));
+  if (out != nullptr) out->a0_arcsec = bitCast<Coefficient>(a0);
+  for (unsigned n = 0; n < harmonics; ++n) {
+    const uint32_t a = getU32(p + kCoefficientSize * (1u + 2u * n));
+    const uint32_t b = getU32(p + kCoefficientSize * (2u + 2u * n));
+    if (!isFiniteBits32(a) || !isFiniteBits32(b)) return false;
+    sum += absOf(static_cast<double>(bitCast<Coefficient>(a)));
+    sum += absOf(static_cast<double>(bitCast<Coefficient>(b)));
+    if (out != nullptr) {
+      out->a_arcsec[n] = bitCast<Coefficient>(a);
+      out->b_arcsec[n] = bitCast<Coefficient>(b);
     }
   }
-  if (!finite) {
-    return TableStatus::NotFinite;
-  }
-  // 14. BadPhaseParameters.
-  if (static_cast<PhaseSource>(phase_source) == PhaseSource::Time) {
-    if (!(t0 >= 0.0) || !(omega0 > 0.0) || !(omega0 <= kMaxOmega0RadS)) {
-      return TableStatus::BadPhaseParameters;
-    }
-  } else {
-    // Argument of latitude: both fields are +0.0 exactly (all eight bytes 00).
-    if (bitsOf(t0) != 0u || bitsOf(omega0) != 0u) {
-      return TableStatus::BadPhaseParameters;
+  if (out != nullptr) {
+    for (unsigned n = harmonics; n < static_cast<unsigned>(kMaxHarmonics); ++n) {
+      out->a_arcsec[n] = 0.0f;
+      out->b_arcsec[n] = 0.0f;
     }
   }
-  // 15. BadCoverage: start in [0, 2 pi), length in (0, 2 pi].
-  if (!(cover_start >= 0.0) || !(cover_start < kTwoPi) || !(cover_length > 0.0) ||
-      !(cover_length <= kTwoPi)) {
-    return TableStatus::BadCoverage;
-  }
-  // 16. CoefficientRange: per present set and axis, |a0| + sum_n (|a_n| + |b_n|), each f32
-  // widened to double (exact) and summed in double in wire order (the body holds the present
-  // sets' axes one after the other, 1 + 2M f32 each), must not exceed kMaxAxisSumArcsec.
-  const size_t axis_values = 1u + 2u * static_cast<size_t>(harmonics);
-  for (size_t off = kTableHeaderSize; off < crc_offset; off += kCoefficientSize * axis_values) {
-    double sum = 0.0;
-    for (size_t k = 0; k < axis_values; ++k) {
-      sum += absOf(static_cast<double>(getF32(image + off + kCoefficientSize * k)));
-    }
-    if (sum > kMaxAxisSumArcsec) {
-      return TableStatus::CoefficientRange;
-    }
-  }
-  if (table_id != nullptr) {
-    *table_id = getU16(image + kOffTableId);
-  }
-  return TableStatus::Ok;
+  in_range = !(sum > kMaxAxisSumArcsec);
+  return true;
 }
 
-TableStatus decodeTable(const uint8_t* image, size_t length, CoefficientTable& out) {
-  const TableStatus status = validateTable(image, length, nullptr);
-  if (status != TableStatus::Ok) {
-    return status;
-  }
-  // Fill the decoded form (absent sets and harmonics beyond M stay +0.0).
-  const uint8_t harmonics = image[kOffHarmonics];
-  const uint8_t set_mask = image[kOffSetMask];
-  std::memset(&out, 0, sizeof out);
+// The header fields of the decoded form (sets untouched); padding zeroed, so that a table decoded
+// step by step is bit for bit decodeTable's.
+void decodeHeader(const uint8_t* image, CoefficientTable& out) {
+  std::memset(&out, 0, offsetof(CoefficientTable, sets));
   out.table_id = getU16(image + kOffTableId);
   out.created_gps_s = getU32(image + kOffCreated);
   out.valid_from_gps_s = getU32(image + kOffValidFrom);
   out.valid_until_gps_s = getU32(image + kOffValidUntil);
   out.reference = static_cast<Pair>(image[kOffReference]);
   out.phase_source = static_cast<PhaseSource>(image[kOffPhaseSource]);
-  out.harmonics = harmonics;
-  out.set_mask = set_mask;
+  out.harmonics = image[kOffHarmonics];
+  out.set_mask = image[kOffSetMask];
   out.t0_gps_s = doubleOf(getU64(image + kOffT0));
   out.omega0_rad_s = doubleOf(getU64(image + kOffOmega0));
   out.ext_cover_start_rad = doubleOf(getU64(image + kOffCoverStart));
   out.ext_cover_length_rad = doubleOf(getU64(image + kOffCoverLength));
-  size_t off = kTableHeaderSize;
-  for (int s = 0; s < kSetCount; ++s) {
-    if (!present(set_mask, s)) {
-      continue;
-    }
-    for (int ax = 0; ax < kAxisCount; ++ax) {
-      AxisCoefficients& c = out.sets[s].axis[ax];
-      c.a0_arcsec = getF32(image + off);
-      off += kCoefficientSize;
-      for (int n = 0; n < static_cast<int>(harmonics); ++n) {
-        c.a_arcsec[n] = getF32(image + off);
-        off += kCoefficientSize;
-        c.b_arcsec[n] = getF32(image + off);
-        off += kCoefficientSize;
-      }
-    }
-  }
-  return TableStatus::Ok;
 }
 
-size_t encodeTable(const CoefficientTable& table, uint8_t* buf, size_t cap) {
-  if (buf == nullptr || table.harmonics > kMaxHarmonics) {
-    return 0;
+static_assert(offsetof(CoefficientTable, sets) + sizeof(CoefficientTable::sets) == sizeof(CoefficientTable),
+              "no trailing padding after the sets (a decoded table is fully written)");
+
+}  // namespace
+
+TableChecker::TableChecker()
+    : image_(nullptr),
+      out_(nullptr),
+      crc_(kCrc32Init),
+      length_(0),
+      pos_(0),
+      table_id_(0),
+      steps_(0),
+      stage_(Stage::Done),
+      status_(TableStatus::TooShort),
+      deferred_(TableStatus::Ok),
+      range_failed_(false),
+      harmonics_(0),
+      set_mask_(0),
+      set_(0),
+      axis_(0) {}
+
+void TableChecker::start(const uint8_t* image, size_t length, CoefficientTable* decode_into) {
+  *this = TableChecker();
+  image_ = image;
+  out_ = decode_into;
+  // Any length that passes the header step is <= kMaxTableImageSize; a longer one only needs to
+  // stay longer (LengthMismatch / TooShort never depend on more than that).
+  length_ = length > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(length);
+  stage_ = Stage::Header;
+}
+
+bool TableChecker::step() {
+  if (stage_ == Stage::Done) return true;
+  ++steps_;
+  const uint8_t* image = image_;
+  const size_t length = length_;
+  switch (stage_) {
+    case Stage::Header: {
+      // 1. TooShort: not even a header and a CRC.
+      if (image == nullptr || length < kTableHeaderSize + kTableCrcSize) {
+        finish(TableStatus::TooShort);
+        break;
+      }
+      // 2. BadMagic, 3. BadVersion.
+      if (getU32(image + kOffMagic) != kTableMagic) {
+        finish(TableStatus::BadMagic);
+        break;
+      }
+      if (getU16(image + kOffVersion) != kTableFormatVersion) {
+        finish(TableStatus::BadVersion);
+        break;
+      }
+      // 4. LengthMismatch: the length field against the bytes received.
+      if (static_cast<size_t>(getU32(image + kOffLength)) != length) {
+        finish(TableStatus::LengthMismatch);
+        break;
+      }
+      // 5. BadHarmonicCount.
+      harmonics_ = image[kOffHarmonics];
+      if (harmonics_ > kMaxHarmonics) {
+        finish(TableStatus::BadHarmonicCount);
+        break;
+      }
+      // 6. LengthMismatch: the length against what M and the set mask imply.
+      set_mask_ = image[kOffSetMask];
+      if (tableImageSize(harmonics_, setCount(set_mask_)) != length) {
+        finish(TableStatus::LengthMismatch);
+        break;
+      }
+      crc_ = kCrc32Init;
+      pos_ = 0;
+      stage_ = Stage::Crc;
+      break;
+    }
+    case Stage::Crc: {
+      // 7. BadCrc: CRC-32 over every byte before the trailer, kCrcSliceOctets per step.
+      const size_t crc_offset = length - kTableCrcSize;
+      const size_t n = crc_offset - pos_ < kCrcSliceOctets ? crc_offset - pos_ : kCrcSliceOctets;
+      crc_ = crc32Update(crc_, image + pos_, n);
+      pos_ += static_cast<uint32_t>(n);
+      if (pos_ < crc_offset) break;
+      if (crc32Final(crc_) != getU32(image + crc_offset)) {
+        finish(TableStatus::BadCrc);
+        break;
+      }
+      crc_ = crc32Update(crc_, image + crc_offset, kTableCrcSize);  // the whole image's CRC
+      stage_ = Stage::Fields;
+      break;
+    }
+    case Stage::Fields: {
+      // 8. ReservedNonZero.
+      bool reserved_zero = true;
+      for (size_t i = 0; i < kReservedSize; ++i) reserved_zero = reserved_zero && image[kOffReserved + i] == 0u;
+      if (!reserved_zero) {
+        finish(TableStatus::ReservedNonZero);
+        break;
+      }
+      // 9. BadReference, 10. BadPhaseSource.
+      const uint8_t reference = image[kOffReference];
+      if (reference > static_cast<uint8_t>(Pair::BC)) {
+        finish(TableStatus::BadReference);
+        break;
+      }
+      const uint8_t phase_source = image[kOffPhaseSource];
+      if (phase_source > static_cast<uint8_t>(PhaseSource::ArgumentOfLatitude)) {
+        finish(TableStatus::BadPhaseSource);
+        break;
+      }
+      // 11. BadSetMask: the reference pair's own set is the identity and is never stored.
+      if ((set_mask_ & setBit(setOf(static_cast<Pair>(reference)))) != 0u) {
+        finish(TableStatus::BadSetMask);
+        break;
+      }
+      // 12. BadWindow.
+      if (getU32(image + kOffValidUntil) <= getU32(image + kOffValidFrom)) {
+        finish(TableStatus::BadWindow);
+        break;
+      }
+      // 13. NotFinite, the header's f64 (the body's follow, one axis per step).
+      bool finite = true;
+      const double t0 = readF64(image + kOffT0, finite);
+      const double omega0 = readF64(image + kOffOmega0, finite);
+      const double cover_start = readF64(image + kOffCoverStart, finite);
+      const double cover_length = readF64(image + kOffCoverLength, finite);
+      if (!finite) {
+        finish(TableStatus::NotFinite);
+        break;
+      }
+      // 14. BadPhaseParameters, 15. BadCoverage: decided now, reported after the body's NotFinite.
+      deferred_ = TableStatus::Ok;
+      if (static_cast<PhaseSource>(phase_source) == PhaseSource::Time) {
+        if (!(t0 >= 0.0) || !(omega0 > 0.0) || !(omega0 <= kMaxOmega0RadS)) {
+          deferred_ = TableStatus::BadPhaseParameters;
+        }
+      } else if (bitsOf(t0) != 0u || bitsOf(omega0) != 0u) {
+        // Argument of latitude: both fields are +0.0 exactly (all eight bytes 00).
+        deferred_ = TableStatus::BadPhaseParameters;
+      }
+      if (deferred_ == TableStatus::Ok &&
+          (!(cover_start >= 0.0) || !(cover_start < kTwoPi) || !(cover_length > 0.0) ||
+           !(cover_length <= kTwoPi))) {
+        deferred_ = TableStatus::BadCoverage;  // start in [0, 2 pi), length in (0, 2 pi]
+      }
+      if (out_ != nullptr) decodeHeader(image, *out_);
+      pos_ = static_cast<uint32_t>(kTableHeaderSize);
+      set_ = 0;
+      axis_ = 0;
+      stage_ = Stage::Body;
+      break;
+    }
+    case Stage::Body: {
+      if (!present(set_mask_, set_)) {  // only reached with a decode target
+        std::memset(&out_->sets[set_], 0, sizeof out_->sets[set_]);
+        ++set_;
+        break;
+      }
+      // 13. NotFinite (the body), 16. CoefficientRange: one axis.
+      bool in_range = true;
+      AxisCoefficients* axis = out_ != nullptr ? &out_->sets[set_].axis[axis_] : nullptr;
+      if (!checkAxis(image + pos_, harmonics_, axis, in_range)) {
+        finish(TableStatus::NotFinite);
+        break;
+      }
+      range_failed_ = range_failed_ || !in_range;
+      pos_ += static_cast<uint32_t>(kCoefficientSize * (1u + 2u * harmonics_));
+      if (++axis_ == kAxisCount) {
+        axis_ = 0;
+        ++set_;
+      }
+      break;
+    }
+    case Stage::Done:
+      break;
   }
-  const int harmonics = static_cast<int>(table.harmonics);
-  const size_t size = tableImageSize(harmonics, setCount(table.set_mask));
-  if (size == 0u || cap < size) {
-    return 0;
+  if (stage_ == Stage::Body) {
+    // Absent sets need no step without a decode target; after the last set the check ends here.
+    while (out_ == nullptr && set_ < kSetCount && !present(set_mask_, set_)) ++set_;
+    if (set_ >= kSetCount) {
+      table_id_ = getU16(image + kOffTableId);
+      finish(deferred_ != TableStatus::Ok ? deferred_
+             : range_failed_              ? TableStatus::CoefficientRange
+                                          : TableStatus::Ok);
+    }
   }
-  // Header. Enumerations and times are written as given (no validation here: decodeTable is
-  // the one validator, and tests build invalid images through this encoder).
+  return stage_ == Stage::Done;
+}
+
+TableStatus validateTable(const uint8_t* image, size_t length, uint16_t* table_id) {
+  TableChecker checker;
+  checker.start(image, length, nullptr);
+  for (int i = 0; i < TableChecker::kMaxSteps && !checker.step(); ++i) {
+  }
+  const TableStatus status = checker.done() ? checker.status() : TableStatus::TooShort;
+  if (status == TableStatus::Ok && table_id != nullptr) {
+    *table_id = checker.tableId();
+  }
+  return status;
+}
+
+TableStatus decodeTable(const uint8_t* image, size_t length, CoefficientTable& out) {
+  // Checked first without touching out (unchanged on a failure), then the same steps decoding.
+  TableStatus status = validateTable(image, length, nullptr);
+  if (status != TableStatus::Ok) {
+    return status;
+  }
+  TableChecker checker;
+  checker.start(image, length, &out);
+  for (int i = 0; i < TableChecker::kMaxSteps && !checker.step(); ++i) {
+  }
+  return checker.status();
+}
+
+namespace {
+
+void encodeHeader(const CoefficientTable& table, size_t size, uint8_t* buf) {
+  // Enumerations and times are written as given (no validation here: the checker is the one
+  // validator, and tests build invalid images through this encoder).
   putU32(buf + kOffMagic, kTableMagic);
   putU16(buf + kOffVersion, kTableFormatVersion);
   putU16(buf + kOffTableId, table.table_id);
@@ -313,27 +421,75 @@ size_t encodeTable(const CoefficientTable& table, uint8_t* buf, size_t cap) {
   putF64(buf + kOffOmega0, table.omega0_rad_s);
   putF64(buf + kOffCoverStart, table.ext_cover_start_rad);
   putF64(buf + kOffCoverLength, table.ext_cover_length_rad);
-  // Body: present sets in SetId order; per set yaw, roll, pitch; per axis a0, a1, b1, ..., aM, bM.
-  size_t off = kTableHeaderSize;
-  for (int s = 0; s < kSetCount; ++s) {
-    if (!present(table.set_mask, s)) {
-      continue;
+}
+
+// One axis: a0, a1, b1, ..., aM, bM. Returns the octets written.
+size_t encodeAxis(const AxisCoefficients& c, unsigned harmonics, uint8_t* p) {
+  putF32(p, c.a0_arcsec);
+  for (unsigned n = 0; n < harmonics; ++n) {
+    putF32(p + kCoefficientSize * (1u + 2u * n), c.a_arcsec[n]);
+    putF32(p + kCoefficientSize * (2u + 2u * n), c.b_arcsec[n]);
+  }
+  return kCoefficientSize * (1u + 2u * harmonics);
+}
+
+}  // namespace
+
+TableEncoder::TableEncoder()
+    : table_(nullptr), buf_(nullptr), crc_(kCrc32Init), size_(0), body_end_(0), pos_(0), crc_pos_(0),
+      set_(0), axis_(0), header_done_(false) {}
+
+size_t TableEncoder::start(const CoefficientTable& table, uint8_t* buf, size_t cap) {
+  *this = TableEncoder();
+  if (buf == nullptr || table.harmonics > kMaxHarmonics) {
+    return 0;
+  }
+  const size_t size = tableImageSize(static_cast<int>(table.harmonics), setCount(table.set_mask));
+  if (size == 0u || cap < size) {
+    return 0;
+  }
+  table_ = &table;
+  buf_ = buf;
+  size_ = static_cast<uint16_t>(size);
+  body_end_ = static_cast<uint16_t>(size - kTableCrcSize);
+  return size;
+}
+
+bool TableEncoder::step() {
+  if (done()) return true;
+  const CoefficientTable& t = *table_;
+  if (!header_done_) {
+    encodeHeader(t, size_, buf_);
+    header_done_ = true;
+    pos_ = static_cast<uint16_t>(kTableHeaderSize);
+  } else if (set_ < kSetCount) {
+    // Body: present sets in SetId order; per set yaw, roll, pitch.
+    pos_ = static_cast<uint16_t>(pos_ + encodeAxis(t.sets[set_].axis[axis_], t.harmonics, buf_ + pos_));
+    if (++axis_ == kAxisCount) {
+      axis_ = 0;
+      ++set_;
     }
-    for (int ax = 0; ax < kAxisCount; ++ax) {
-      const AxisCoefficients& c = table.sets[s].axis[ax];
-      putF32(buf + off, c.a0_arcsec);
-      off += kCoefficientSize;
-      for (int n = 0; n < harmonics; ++n) {
-        putF32(buf + off, c.a_arcsec[n]);
-        off += kCoefficientSize;
-        putF32(buf + off, c.b_arcsec[n]);
-        off += kCoefficientSize;
-      }
+  } else {
+    // Trailer: CRC-32 over all preceding bytes, kCrcSliceOctets per step.
+    const size_t left = static_cast<size_t>(body_end_) - crc_pos_;
+    const size_t n = left < kCrcSliceOctets ? left : kCrcSliceOctets;
+    crc_ = crc32Update(crc_, buf_ + crc_pos_, n);
+    crc_pos_ = static_cast<uint16_t>(crc_pos_ + n);
+    if (crc_pos_ >= body_end_) {
+      putU32(buf_ + body_end_, crc32Final(crc_));
+      pos_ = size_;
     }
   }
-  // Trailer: CRC-32 over all preceding bytes.
-  putU32(buf + off, crc32(buf, off));
-  return size;
+  while (set_ < kSetCount && !present(t.set_mask, set_)) ++set_;
+  return done();
+}
+
+size_t encodeTable(const CoefficientTable& table, uint8_t* buf, size_t cap) {
+  TableEncoder encoder;
+  const size_t size = encoder.start(table, buf, cap);
+  for (int i = 0; size != 0u && i < TableChecker::kMaxSteps && !encoder.step(); ++i) {
+  }
+  return encoder.done() ? size : 0u;
 }
 
 const char* tableStatusName(TableStatus s) {

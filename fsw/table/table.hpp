@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "common/types.hpp"
+#include "table/crc32.hpp"
 
 namespace lfe {
 
@@ -110,7 +111,99 @@ constexpr int setCount(uint8_t mask) {
 // kTableHeaderSize + n_sets * 3 * (1 + 2 M) * 4 + kTableCrcSize; 0 if M is outside
 // 0..kMaxHarmonics or n_sets outside 0..kSetCount.
 size_t tableImageSize(int harmonics, int n_sets);
-constexpr size_t kMaxTableImageSize = 64 + 8 * 3 * (1 + 2 * 8) * 4 + 4;  // 1,700: upper bound for buffers
+constexpr size_t kMaxTableImageSize = 64 + 8 * 3 * (1 + 2 * 8) * 4 + 4;  // 1,700: encoder bound (8 sets)
+// The largest image that can validate: the reference pair's set is never present (BadSetMask),
+// so at most 7 sets: 64 + 7 * 204 + 4 = 1,496 octets. The board's buffers (uplink, store) hold
+// this much; the uplink refuses a longer image_length at LOAD (docs/icd/telecommands.md).
+constexpr size_t kMaxValidTableImageSize = 64 + 7 * 3 * (1 + 2 * 8) * 4 + 4;  // 1,496
+
+// Resumable check (and optional decode) of an image in bounded steps: the one implementation of
+// the table checks. validateTable and decodeTable run it to completion; the uplink's VALIDATE
+// runs one step per cycle (docs/design/uplink.md, "Bounded slices"). Steps, in the order of
+// docs/icd/coefficient-table.md's checks:
+//   1 step      header: TooShort, BadMagic, BadVersion, LengthMismatch, BadHarmonicCount,
+//               LengthMismatch (M and mask)
+//   ceil((length - 4) / kCrcSliceOctets) steps   CRC-32 (BadCrc at the last one)
+//   1 step      ReservedNonZero, BadReference, BadPhaseSource, BadSetMask, BadWindow, the header's
+//               f64 NotFinite; BadPhaseParameters / BadCoverage found here are reported after
+//               the body's NotFinite scan, as the order requires (decode: the header fields)
+//   per present set, 1 step per axis (1 + 2M coefficients): NotFinite (ends the check at
+//               once), CoefficientRange (remembered, reported after the whole body); decode:
+//               the axis; with a decode target, 1 more step per absent set (zeroed)
+// The image must stay unchanged between start() and the last step (the uplink's buffer is frozen
+// while a VALIDATE runs). Every step is bounded: at most kCrcSliceOctets octets of CRC, or one
+// axis of at most 17 coefficients.
+constexpr size_t kCrcSliceOctets = 64;
+
+class TableChecker {
+ public:
+  // Upper bound of steps for any image (validateTable's loop bound).
+  static constexpr int kMaxSteps = 2 + static_cast<int>((kMaxTableImageSize + kCrcSliceOctets - 1) / kCrcSliceOctets) +
+                                   kSetCount * (kAxisCount + 1);
+
+  TableChecker();
+  // Starts over on image[0, length). decode_into (may be null): filled as the steps go; it holds
+  // the decoded table (bit for bit what decodeTable gives) once status() is Ok, and is garbage
+  // otherwise.
+  void start(const uint8_t* image, size_t length, CoefficientTable* decode_into);
+  // One bounded step. Returns true when the check has finished (now or before).
+  bool step();
+  bool done() const { return stage_ == Stage::Done; }
+  TableStatus status() const { return status_; }  // meaningful once done()
+  // Once done() with Ok: the image's table_id, and the CRC-32 of the whole image (trailer
+  // included: the uplink's "unchanged since validation" reference).
+  uint16_t tableId() const { return table_id_; }
+  uint32_t imageCrc() const { return crc32Final(crc_); }
+  int stepsTaken() const { return steps_; }
+
+ private:
+  enum class Stage : uint8_t { Header, Crc, Fields, Body, Done };
+  void finish(TableStatus s) {
+    status_ = s;
+    stage_ = Stage::Done;
+  }
+  const uint8_t* image_;
+  CoefficientTable* out_;
+  uint32_t crc_;        // CRC-32 register over image[0, pos_)
+  uint32_t length_;
+  uint32_t pos_;        // Crc: next octet; Body: offset of the next present axis
+  uint16_t table_id_;
+  int16_t steps_;
+  Stage stage_;
+  TableStatus status_;
+  TableStatus deferred_;  // BadPhaseParameters / BadCoverage, reported after the body's NotFinite
+  bool range_failed_;     // CoefficientRange, reported last
+  uint8_t harmonics_;
+  uint8_t set_mask_;
+  uint8_t set_;           // Body: set and axis of the next step
+  uint8_t axis_;
+};
+
+// Resumable encoder (the uplink's DUMP of the active table, one step per cycle): 1 step header,
+// 1 step per present axis, then ceil((size - 4) / kCrcSliceOctets) CRC steps, the last one
+// writing the trailer. encodeTable runs it to completion. The table must stay unchanged until
+// done().
+class TableEncoder {
+ public:
+  TableEncoder();
+  // Returns the image size, 0 if cap is too small or harmonics > kMaxHarmonics (nothing to do).
+  size_t start(const CoefficientTable& table, uint8_t* buf, size_t cap);
+  bool step();  // true when the image is complete
+  bool done() const { return size_ == 0u || pos_ >= size_; }
+  size_t size() const { return size_; }
+
+ private:
+  const CoefficientTable* table_;
+  uint8_t* buf_;
+  uint32_t crc_;
+  uint16_t size_;
+  uint16_t body_end_;  // offset of the trailer
+  uint16_t pos_;       // next octet to write (header/body) or to feed to the CRC
+  uint16_t crc_pos_;
+  uint8_t set_;
+  uint8_t axis_;
+  bool header_done_;
+};
 
 // Decode and validate an image. On Ok, out holds the table; otherwise out is unchanged.
 TableStatus decodeTable(const uint8_t* image, size_t length, CoefficientTable& out);

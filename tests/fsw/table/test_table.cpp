@@ -769,7 +769,8 @@ TEST(TableCorruption, EverySingleByteRejected) {
 }
 
 // TBL-004, TBL-011: every single-bit corruption of the largest valid image (1,496 octets, 11,968
-// flips) is rejected, by the decoder and by the check-only validator the uplink uses; they agree.
+// flips) is rejected, by the decoder, by the check-only validator and by the resumable checker run
+// one step at a time as the uplink runs it (TableChecker, decoding into a standby); they agree.
 // Expectation: CRC-32 detects every single-bit error at any length, and header bits may fail an
 // earlier check first, so the status is never Ok.
 TEST(TableCorruption, EverySingleBitRejected) {
@@ -784,6 +785,13 @@ TEST(TableCorruption, EverySingleBitRejected) {
       FAIL(msg);
     }
     STATUS_EQUAL(s, validateTable(bad.data(), bad.size(), nullptr));
+    // The uplink's path: the resumable checker one step at a time, decoding into a standby.
+    TableChecker checker;
+    CoefficientTable standby;
+    checker.start(bad.data(), bad.size(), &standby);
+    int steps = 0;
+    while (!checker.step() && steps < TableChecker::kMaxSteps) ++steps;
+    STATUS_EQUAL(s, checker.status());
     bad[bit / 8] = img[bit / 8];
     ++flips;
   }
