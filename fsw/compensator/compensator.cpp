@@ -591,4 +591,23 @@ void Compensator::step(double t_s, CycleOutput& out) {
   ++counters_.cycles_by_mode[used & 7u];
 }
 
+// The uplink's bounded switch: what installTable does after its decode, without the decode. The
+// tiny-set mask (CMP-014) is not recomputed here (angleBoundRad over every set would cost more
+// than the switch may): 0 makes the cycle test the angles itself, which takes the same path (the
+// same bits) at a few instructions more per set.
+TableStatus Compensator::installDecoded(const CoefficientTable& table) {
+  if (table.harmonics > kMaxHarmonics) return TableStatus::BadHarmonicCount;
+  if (static_cast<uint8_t>(table.reference) > static_cast<uint8_t>(Pair::BC)) return TableStatus::BadReference;
+  if (static_cast<uint8_t>(table.phase_source) > static_cast<uint8_t>(PhaseSource::ArgumentOfLatitude)) {
+    return TableStatus::BadPhaseSource;
+  }
+  if ((table.set_mask & setBit(setOf(table.reference))) != 0u) return TableStatus::BadSetMask;
+  table_ = table;
+  has_table_ = true;
+  tiny_sets_ = 0u;
+  abc_plan_ = emptyPlan();
+  planSets(table_, tiny_sets_, 7u, 7u, abc_plan_);
+  return TableStatus::Ok;
+}
+
 }  // namespace lfe

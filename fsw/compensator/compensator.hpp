@@ -147,6 +147,14 @@ class Compensator {
   double future_after_s_;   // samples newer than this are OutOfRange (last epoch + max_future_s)
 
   CompensatorCounters counters_;
+
+ public:
+  // The uplink's bounded switch (fsw/uplink, docs/design/uplink.md "Atomic switch, bounded"):
+  // installs a table decoded and validated beforehand (TableChecker over several cycles), by a
+  // copy and the set plan; no decode, no check of the coefficients. The previous table stays if
+  // the header fields the cycle indexes by are out of range (BadHarmonicCount, BadReference,
+  // BadPhaseSource, BadSetMask).
+  TableStatus installDecoded(const CoefficientTable& table);
 };
 
 }  // namespace lfe

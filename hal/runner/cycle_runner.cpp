@@ -45,15 +45,22 @@ CycleRunner::CycleRunner(Compensator& compensator, StarSensorPort& star, GpsPort
       status_seq_(0),
       dump_seq_(0),
       counters_(),
-      buf_() {}
+      tc_held_(false),
+      tc_code_(0),
+      tc_seq_(0),
+      tc_buf_() {}
 
 // One port's drain, bounded per cycle. handle(buf, len) decodes and hands the packet on.
+// The buffer is on the stack (kMaxMissionPacketBytes: the largest star / GPS packet is smaller; a
+// longer one arrives truncated and its decoder refuses it), so the runner's static state holds
+// only the TC in progress.
 template <typename Port, typename Handle>
 void CycleRunner::drain(Port& port, Handle handle) {
+  uint8_t buf[kMaxPacketBytes];
   for (int i = 0; i < kMaxPacketsPerPort; ++i) {
     size_t len = 0;
-    const PortStatus st = port.receive(buf_, sizeof buf_, len);
-    len = len < sizeof buf_ ? len : sizeof buf_;  // a driver must not claim more than it had room for
+    const PortStatus st = port.receive(buf, sizeof buf, len);
+    len = len < sizeof buf ? len : sizeof buf;  // a driver must not claim more than it had room for
     if (st == PortStatus::Empty) {
       return;
     }
@@ -61,7 +68,7 @@ void CycleRunner::drain(Port& port, Handle handle) {
       ++counters_.port_errors;
       return;
     }
-    handle(buf_, len);
+    handle(buf, len);
   }
   ++counters_.drain_limit_hits;
 }
@@ -148,66 +155,63 @@ void CycleRunner::attachTableService(TableService& service, TelecommandPort& tc,
   store_ = store;
 }
 
-// One TC in buf_[0, len): decode, hand to the service, acknowledge (UPL-001/002).
-void CycleRunner::handleTelecommand(double t_s, size_t len) {
-  ++counters_.tc_received;
-  TableCommand cmd{};
+void CycleRunner::acknowledge(double t_s, uint16_t seq, uint8_t code, AckReason reason, uint8_t detail) {
   AckTm ack{};
-  const Reject r = decodeTableCommand(buf_, len, cmd);
-  if (r != Reject::None) {
-    PrimaryHeader header{};
-    ack.tc_seq_count = parsePrimaryHeader(buf_, len, header) ? header.seq_count : 0u;
-    ack.command = len > tc_offset::kCode ? buf_[tc_offset::kCode] : 0u;
-    ack.reason = static_cast<uint8_t>(AckReason::InvalidPacket);
-    ack.detail = static_cast<uint8_t>(r);
-    service_->countInvalidPacket();
-  } else {
-    uint8_t detail = 0;
-    ack.tc_seq_count = cmd.seq_count;
-    ack.command = static_cast<uint8_t>(cmd.code);
-    ack.reason = static_cast<uint8_t>(service_->handle(cmd, t_s, compensator_, detail));
-    ack.detail = detail;
-  }
+  ack.tc_seq_count = seq;
+  ack.command = code;
+  ack.reason = static_cast<uint8_t>(reason);
+  ack.detail = detail;
   uint8_t pkt[kAckTmBytes];
   ack.seq_count = nextSeq(ack_seq_);
   ack.t_s = t_s;
   send(pkt, encodeAckTm(ack, pkt, sizeof pkt));
-  if (ack.reason != static_cast<uint8_t>(AckReason::Accepted)) return;
-  if (cmd.code == TcCode::Dump) {
-    sendDump(t_s, cmd);
-  } else if (cmd.code == TcCode::Status) {
+  if (reason == AckReason::Accepted && code == static_cast<uint8_t>(TcCode::Status)) {
     StatusTm st{nextSeq(status_seq_), t_s, service_->status(compensator_)};
     uint8_t sp[kStatusTmBytes];
     send(sp, encodeStatusTm(st, sp, sizeof sp));
   }
 }
 
-// The image as dump TM segments (the active one re-encoded into the idle inactive buffer:
-// TBL-001 makes it the uplinked image bit for bit).
-void CycleRunner::sendDump(double t_s, const TableCommand& cmd) {
-  const uint8_t* image = service_->image();
-  size_t length = service_->imageLength();
-  uint16_t id = service_->status(compensator_).inactive_table_id;
-  if (cmd.dump_which == DumpWhich::Active) {
-    uint8_t* scratch = service_->scratch();
-    length = scratch != nullptr ? encodeTable(compensator_.table(), scratch, kMaxTableImageSize) : 0u;
-    image = scratch;
-    id = compensator_.table().table_id;
+// One new TC in tc_buf_[0, len): decode, begin it in the service; acknowledged now if it completed
+// at once (refusals, ABORT, STATUS), else held until runSlice completes it (UPL-001/002).
+void CycleRunner::takeTelecommand(double t_s, size_t len) {
+  ++counters_.tc_received;
+  TableCommand cmd{};
+  const Reject r = decodeTableCommand(tc_buf_, len, cmd);
+  if (r != Reject::None) {
+    PrimaryHeader header{};
+    const uint16_t seq = parsePrimaryHeader(tc_buf_, len, header) ? header.seq_count : 0u;
+    const uint8_t code = len > tc_offset::kCode ? tc_buf_[tc_offset::kCode] : 0u;
+    service_->countInvalidPacket();
+    acknowledge(t_s, seq, code, AckReason::InvalidPacket, static_cast<uint8_t>(r));
+    return;
   }
-  const size_t seg = cmd.dump_segment_bytes < kMaxLoadSegmentBytes ? cmd.dump_segment_bytes
-                                                                  : kMaxLoadSegmentBytes;
-  for (size_t off = 0; off < length; off += seg) {  // <= ceil(1700 / 64) = 27 segments
-    DumpTm d{};
-    d.seq_count = nextSeq(dump_seq_);
-    d.t_s = t_s;
-    d.which = static_cast<uint8_t>(cmd.dump_which);
-    d.table_id = id;
-    d.image_length = static_cast<uint16_t>(length);
-    d.offset = static_cast<uint16_t>(off);
-    d.length = static_cast<uint16_t>(length - off < seg ? length - off : seg);
-    d.data = image + off;
-    send(buf_, encodeDumpTm(d, buf_, sizeof buf_));
+  AckReason reason = AckReason::Accepted;
+  uint8_t detail = 0;
+  tc_seq_ = cmd.seq_count;
+  tc_code_ = static_cast<uint8_t>(cmd.code);
+  if (service_->begin(cmd, t_s, compensator_, reason, detail)) {
+    acknowledge(t_s, tc_seq_, tc_code_, reason, detail);
+  } else {
+    tc_held_ = true;  // cmd.data points into tc_buf_: kept until the acknowledgement
   }
+}
+
+// One dump TM segment (at most TableService::kMaxDumpSegmentBytes: fits a mission-size packet).
+void CycleRunner::sendDumpSegment(double t_s, const DumpSegment& seg) {
+  static_assert(kDumpOverheadBytes + TableService::kMaxDumpSegmentBytes <= kMaxMissionPacketBytes,
+                "a dump TM fits the stack buffer");
+  DumpTm d{};
+  d.seq_count = nextSeq(dump_seq_);
+  d.t_s = t_s;
+  d.which = static_cast<uint8_t>(seg.which);
+  d.table_id = seg.table_id;
+  d.image_length = seg.image_length;
+  d.offset = seg.offset;
+  d.length = seg.length;
+  d.data = seg.data;
+  uint8_t pkt[kMaxMissionPacketBytes];
+  send(pkt, encodeDumpTm(d, pkt, sizeof pkt));
 }
 
 void CycleRunner::sendEvents(double t_s) {
@@ -226,16 +230,30 @@ void CycleRunner::serviceTelecommands(double t_s) {
     (void)store_->save(service_->image(), service_->imageLength(), compensator_.table().table_id,
                        *service_);
   }
-  for (int i = 0; i < kMaxTcPerCycle; ++i) {
-    size_t len = 0;
-    const PortStatus st = tc_->receive(buf_, sizeof buf_, len);
-    len = len < sizeof buf_ ? len : sizeof buf_;
-    if (st == PortStatus::Empty) break;
-    if (st == PortStatus::Error) {
-      ++counters_.port_errors;
-      break;
+  // One slice of the TC in progress (or of the pending activation's verification).
+  const bool had_tc = service_->tcInProgress();
+  AckReason reason = AckReason::Accepted;
+  uint8_t detail = 0;
+  const bool completed = service_->runSlice(compensator_, reason, detail);
+  DumpSegment seg{};
+  if (service_->takeDumpSegment(seg)) sendDumpSegment(t_s, seg);
+  if (completed && tc_held_) {
+    tc_held_ = false;
+    acknowledge(t_s, tc_seq_, tc_code_, reason, detail);
+  }
+  // A new TC only in a cycle that worked on none: one slice or one new TC per cycle.
+  if (!had_tc && !tc_held_) {
+    for (int i = 0; i < kMaxTcPerCycle; ++i) {
+      size_t len = 0;
+      const PortStatus st = tc_->receive(tc_buf_, sizeof tc_buf_, len);
+      len = len < sizeof tc_buf_ ? len : sizeof tc_buf_;
+      if (st == PortStatus::Empty) break;
+      if (st == PortStatus::Error) {
+        ++counters_.port_errors;
+        break;
+      }
+      takeTelecommand(t_s, len);
     }
-    handleTelecommand(t_s, len);
   }
   sendEvents(t_s);
 }

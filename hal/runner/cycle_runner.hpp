@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "codec/packets.hpp"
 #include "codec/telecommands.hpp"
 #include "compensator/compensator.hpp"
 #include "ports.hpp"
@@ -27,15 +28,19 @@ class CycleRunner {
  public:
   // Bounded work per cycle: a port delivering more waits until the next cycle (nothing is lost).
   static constexpr int kMaxPacketsPerPort = 64;
-  static constexpr int kMaxTcPerCycle = 16;  // telecommands handled per cycle (rest: next cycle)
-  static constexpr size_t kMaxPacketBytes = kMaxTcBytes;  // the largest input: a 1024-octet TC
+  // Telecommands taken from the TC port per cycle (the rest wait in the port's queue): one, and
+  // only when the previous one has completed (the table service works on one TC at a time, over
+  // several cycles; docs/design/uplink.md "Bounded slices").
+  static constexpr int kMaxTcPerCycle = 1;
+  static constexpr size_t kMaxPacketBytes = kMaxMissionPacketBytes;  // star / GPS inputs (stack)
 
   CycleRunner(Compensator& compensator, StarSensorPort& star, GpsPort& gps, TelemetrySink& tm,
               uint32_t diagnostics_every_n_cycles);
 
   // One cycle at epoch t_s: drain, ingest, step, send attitude TM (and diagnostics TM every n).
   // With a table service, per cycle: the due activation (the only switch of the active table,
-  // before the cycle's step), the telecommands (each acknowledged), dumps, the table events.
+  // before the cycle's step), one slice of the TC in progress (acknowledged when it completes) or
+  // else one new TC from the port, at most one dump segment, the table events.
   void runCycle(double t_s, CycleOutput& out);
 
   // Optional table service (docs/design/uplink.md): telecommands from tc, acknowledgement / event /
@@ -53,8 +58,9 @@ class CycleRunner {
   void sendTm(const CycleOutput& out);
   void send(const uint8_t* packet, size_t length);
   void serviceTelecommands(double t_s);
-  void handleTelecommand(double t_s, size_t len);
-  void sendDump(double t_s, const TableCommand& cmd);
+  void takeTelecommand(double t_s, size_t len);
+  void acknowledge(double t_s, uint16_t seq, uint8_t code, AckReason reason, uint8_t detail);
+  void sendDumpSegment(double t_s, const DumpSegment& seg);
   void sendEvents(double t_s);
 
   Compensator& compensator_;
@@ -73,7 +79,10 @@ class CycleRunner {
   uint16_t status_seq_;
   uint16_t dump_seq_;
   RunnerCounters counters_;
-  uint8_t buf_[kMaxPacketBytes];
+  bool tc_held_;        // tc_buf_ holds the TC in progress (its LOAD segment is read from there)
+  uint8_t tc_code_;     // its command code and sequence count, for the acknowledgement
+  uint16_t tc_seq_;
+  uint8_t tc_buf_[kMaxTcBytes];
 };
 
 }  // namespace lfe::hal

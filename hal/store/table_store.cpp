@@ -23,7 +23,7 @@ TableStore::SlotState TableStore::check(uint8_t slot, uint8_t* scratch, uint32_t
   }
   sequence = getU32(header + 4);
   length = getU16(header + 8);
-  if (getU16(header + 10) != 0u || length > kMaxTableImageSize || length == 0u) return SlotState::Corrupt;
+  if (getU16(header + 10) != 0u || length > kMaxValidTableImageSize || length == 0u) return SlotState::Corrupt;
   uint8_t crc[2];
   if (port_.read(slot, kStoreHeaderBytes, scratch, length) != StoreStatus::Ok ||
       port_.read(slot, kStoreHeaderBytes + length, crc, sizeof crc) != StoreStatus::Ok) {
@@ -88,7 +88,7 @@ StoreHealth TableStore::save(const uint8_t* image, size_t length, uint16_t table
   putU16(crc, crc16Ccitt(image, length, crc16Ccitt(header, sizeof header)));
   // Header last: a save cut short before it leaves the slot's old record invalid, never a
   // header that vouches for half-written octets (the CRC would catch that too).
-  const bool ok = length <= kMaxTableImageSize && port_.slotBytes() >= kStoreSlotBytes &&
+  const bool ok = length <= kMaxValidTableImageSize && port_.slotBytes() >= kStoreSlotBytes &&
                   port_.write(slot, kStoreHeaderBytes, image, length) == StoreStatus::Ok &&
                   port_.write(slot, kStoreHeaderBytes + length, crc, sizeof crc) == StoreStatus::Ok &&
                   port_.write(slot, 0, header, sizeof header) == StoreStatus::Ok;

@@ -20,7 +20,7 @@ namespace lfe::hal {
 
 constexpr uint32_t kStoreMagic = 0x4C464553u;  // "LFES"
 constexpr size_t kStoreHeaderBytes = 12;
-constexpr size_t kStoreSlotBytes = kStoreHeaderBytes + kMaxTableImageSize + 2;  // 1714
+constexpr size_t kStoreSlotBytes = kStoreHeaderBytes + kMaxValidTableImageSize + 2;  // 1510
 
 enum class StoreHealth : uint8_t {
   Ok = 0,           // restored from the newest copy, the other copy valid or empty

@@ -87,7 +87,7 @@ void checkStatus(const Board& b) {  // H3
 void handleOne(Board& b, const TableCommand& c, double t_now) {
   const bool had = b.comp.hasTable();
   const std::vector<uint8_t> before_table = had ? activeImage(b.comp) : std::vector<uint8_t>();
-  const std::vector<uint8_t> before_buf(b.svc.image(), b.svc.image() + kMaxTableImageSize);
+  const std::vector<uint8_t> before_buf(b.svc.image(), b.svc.image() + kMaxValidTableImageSize);
   uint8_t detail = 0;
   const AckReason r = b.svc.handle(c, t_now, b.comp, detail);
   ++b.handled;
@@ -95,7 +95,7 @@ void handleOne(Board& b, const TableCommand& c, double t_now) {
   FUZZ_CHECK(b.comp.hasTable() == had);                                            // H2
   if (had) FUZZ_CHECK(activeImage(b.comp) == before_table);
   if (c.code == TcCode::Load && r != AckReason::Accepted) {
-    FUZZ_CHECK(std::memcmp(before_buf.data(), b.svc.image(), kMaxTableImageSize) == 0);
+    FUZZ_CHECK(std::memcmp(before_buf.data(), b.svc.image(), kMaxValidTableImageSize) == 0);
   }
   if (c.code == TcCode::Validate && r == AckReason::Accepted) {
     b.validated.assign(b.svc.image(), b.svc.image() + b.svc.imageLength());

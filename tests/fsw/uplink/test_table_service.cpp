@@ -36,6 +36,22 @@ TEST_GROUP(TableService) {
   uint8_t detail = 0;
   // No configure(): the service needs none, and an unconfigured cycle still reports table flags.
   AckReason send(const TableCommand& c, double t = kT) { return svc.handle(c, t, comp, detail); }
+  // One cycle as the runner runs it: the boundary (the switch), then one slice (here of the
+  // pending activation's verification). Returns true when the table switched.
+  bool cycle(double t) {
+    const bool switched = svc.cycleBoundary(t, comp);
+    AckReason r = AckReason::Accepted;
+    uint8_t d = 0;
+    (void)svc.runSlice(comp, r, d);
+    return switched;
+  }
+  // Cycles from kT until the switch (0 if none within n).
+  int cyclesUntilSwitch(int n = 200) {
+    for (int k = 1; k <= n; ++k) {
+      if (cycle(kT + 0.1 * k)) return k;
+    }
+    return 0;
+  }
   void loadAll(uint16_t id, const std::vector<uint8_t>& img, size_t seg) {
     for (size_t off = 0; off < img.size(); off += seg) {
       const size_t n = img.size() - off < seg ? img.size() - off : seg;
@@ -54,7 +70,9 @@ TEST(TableService, FullLifecycle) {
   LONGS_EQUAL(1, countEvents(svc, TableEventId::ValidatedOk));
   CHECK(send(simpleCmd(TcCode::Activate, 7)) == AckReason::Accepted);
   CHECK_FALSE(comp.hasTable());  // only a request: nothing switched yet
-  CHECK(svc.cycleBoundary(kT + 0.1, comp));
+  // The switch after one verification pass (24 slices of the 1,496-octet image, 27 of the
+  // 1,688-octet standby), at the next boundary: cycle 52.
+  LONGS_EQUAL(24 + 27 + 1, cyclesUntilSwitch());
   CHECK(comp.hasTable());
   LONGS_EQUAL(7, comp.table().table_id);
   LONGS_EQUAL(1, countEvents(svc, TableEventId::Activated));
@@ -107,13 +125,13 @@ TEST(TableService, InterruptedUploadNeverActivated) {
   loadAll(3, first, 999);
   CHECK(send(simpleCmd(TcCode::Validate, 3)) == AckReason::Accepted);
   CHECK(send(simpleCmd(TcCode::Activate, 3)) == AckReason::Accepted);
-  svc.cycleBoundary(kT, comp);
+  CHECK(cyclesUntilSwitch() > 0);
   const std::vector<uint8_t> img = makeImage(4);
   CHECK(send(loadCmd(4, img, 0, 500)) == AckReason::Accepted);
   CHECK(send(loadCmd(4, img, 1000, img.size() - 1000)) == AckReason::Accepted);  // 500..999 missing
   CHECK(send(simpleCmd(TcCode::Validate, 4)) == AckReason::Incomplete);
   CHECK(send(simpleCmd(TcCode::Activate, 4)) == AckReason::Incomplete);
-  for (int i = 0; i < 10; ++i) CHECK_FALSE(svc.cycleBoundary(kT + i, comp));
+  LONGS_EQUAL(0, cyclesUntilSwitch());
   LONGS_EQUAL(3, comp.table().table_id);
 }
 
@@ -128,7 +146,7 @@ TEST(TableService, OnlyValidatedUnmodifiedBuffersActivate) {
   svc.rawBufferForFaultInjection()[700] ^= 0x10u;
   CHECK(send(simpleCmd(TcCode::Activate, 5)) == AckReason::Accepted);
   svc.rawBufferForFaultInjection()[701] ^= 0x01u;  // upset while the activation is pending
-  CHECK_FALSE(svc.cycleBoundary(kT, comp));
+  LONGS_EQUAL(0, cyclesUntilSwitch());             // found by the verification pass
   CHECK_FALSE(comp.hasTable());
   LONGS_EQUAL(1, countEvents(svc, TableEventId::ActivationFailed));
   CHECK(svc.bufferState() == BufferState::Failed);
@@ -184,9 +202,10 @@ TEST(TableService, ActivationAtCommandedTime) {
   CHECK(send(act) == AckReason::Accepted);
   CHECK(send(loadCmd(11, img, 0, 10)) == AckReason::Busy);  // buffer frozen while pending
   CHECK(svc.status(comp).activation_pending);
-  for (int k = 0; k < 100; ++k) CHECK_FALSE(svc.cycleBoundary(kT + 0.1 * k, comp));  // .. kT + 9.9
+  // The verification pass (51 cycles) ends long before: the switch is at the commanded epoch.
+  for (int k = 0; k < 100; ++k) CHECK_FALSE(cycle(kT + 0.1 * k));  // .. kT + 9.9
   CHECK_FALSE(comp.hasTable());
-  CHECK(svc.cycleBoundary(kT + 10.0, comp));
+  CHECK(cycle(kT + 10.0));
   LONGS_EQUAL(11, comp.table().table_id);
 }
 

@@ -72,7 +72,7 @@ TEST(TableServiceRefusals, EmptyBuffer) {
 }
 
 // LOAD bounds (out_of_bounds): image_length below the smallest image (header + CRC, 68) or above
-// 1700, a segment without octets or data, a segment ending beyond image_length. Nothing written.
+// the largest valid one (1,496), a segment without octets or data, a segment ending beyond image_length. Nothing written.
 TEST(TableServiceRefusals, LoadBounds) {
   const std::vector<uint8_t> img = makeImage(3);
   TableCommand small = loadCmd(3, img, 0, 16);
@@ -80,6 +80,12 @@ TEST(TableServiceRefusals, LoadBounds) {
   CHECK(send(small) == AckReason::OutOfBounds);
   small.image_length = static_cast<uint16_t>(kTableHeaderSize + kTableCrcSize);  // the smallest: in bounds
   CHECK(send(small) == AckReason::Accepted);
+  CHECK(send(simpleCmd(TcCode::Abort, 3)) == AckReason::Accepted);
+  TableCommand large = loadCmd(3, img, 0, 16);
+  large.image_length = static_cast<uint16_t>(kMaxValidTableImageSize + 1u);  // 1,497: cannot validate
+  CHECK(send(large) == AckReason::OutOfBounds);
+  large.image_length = static_cast<uint16_t>(kMaxValidTableImageSize);
+  CHECK(send(large) == AckReason::Accepted);
   CHECK(send(simpleCmd(TcCode::Abort, 3)) == AckReason::Accepted);
   TableCommand noData = loadCmd(3, img, 0, 16);
   noData.data = nullptr;

@@ -71,6 +71,17 @@ struct Board {
     t += 0.1;
     return out;
   }
+  // Cycles until every queued TC is acknowledged and no activation is pending (TCs take several
+  // cycles each: docs/icd/telecommands.md "Latency"). Returns the cycles run.
+  int runUntilIdle(int max_cycles = 3000) {
+    int n = 0;
+    while (n < max_cycles && (tc.next < tc.q.size() || svc.tcInProgress() || svc.status(comp).activation_pending)) {
+      cycle();
+      ++n;
+    }
+    CHECK(n < max_cycles);
+    return n;
+  }
   void upload(const Packet& img, uint16_t id, size_t seg) {
     for (size_t off = 0; off < img.size(); off += seg) {
       command(loadCmd(id, img, off, img.size() - off < seg ? img.size() - off : seg));
@@ -79,11 +90,10 @@ struct Board {
     command(v);
     command(simpleCmd(TcCode::Activate, id));
   }
-  // Upload, validate and activate table id (two cycles: handled, then switched).
+  // Upload, validate and activate table id (until switched).
   void install(uint16_t id) {
     upload(makeImage(id), id, 999);
-    cycle();
-    cycle();
+    runUntilIdle();
   }
 };
 
@@ -189,22 +199,46 @@ TEST_GROUP(UplinkRunner) {
   MemStore nv;
 };
 
-// UPL-001, UPL-006: a full lifecycle through packets: every TC acknowledged, the table applied
-// from the cycle after the activation, events in the TM.
+// UPL-001, UPL-006, UPL-019: a full lifecycle through packets: one TC taken per cycle and only
+// after the previous one completed, each acknowledged once, when its work completes, in order; the
+// switch atomic at a cycle boundary (every step before it without a table, every step from it on
+// with the new one); events in the TM. Expected cycles (from the slice sizes, independently): the
+// TC taken in cycle s_i completes S_i slices later; LOAD of 300 octets S = 5 into an empty buffer,
+// 5 + 5 (compare, copy) after; the last 296: 5 + 5; VALIDATE 1 + 24 + 1 + 21 + 1 + 27 = 75; ACTIVATE
+// 24 + 27 = 51; then one verification pass (51) and the switch at the next boundary.
 TEST(UplinkRunner, FullLifecycleThroughPackets) {
   Board b(nv);
   CHECK(b.store.restore(b.svc, b.comp) == StoreHealth::Empty);
   const Packet img = makeImage(31);
+  LONGS_EQUAL(1496, img.size());
   b.upload(img, 31, 300);
   const size_t n_tc = b.tc.q.size();
-  const CycleOutput first = b.cycle();  // all TC handled here; activation requested
-  LONGS_EQUAL(0, first.table_id);
-  CHECK((first.flags & out_flags::kNoTable) != 0u);
-  const CycleOutput second = b.cycle();  // the switch at this cycle's boundary
-  CHECK((second.flags & out_flags::kNoTable) == 0u);  // (table_id needs a phase: no GPS here)
+  LONGS_EQUAL(7, n_tc);
+  const int slices[7] = {5, 10, 10, 10, 10, 75, 51};
+  std::vector<int> ack_cycle;
+  int expected_ack[7];
+  int start = 0;
+  for (int i = 0; i < 7; ++i) {
+    expected_ack[i] = start + slices[i];
+    start = expected_ack[i] + 1;
+  }
+  const int expected_switch = expected_ack[6] + 51 + 1;
+  int switch_cycle = -1;
+  for (int c = 0; c < 400; ++c) {
+    const size_t acks_before = b.sink.acks().size();
+    const size_t received_before = b.runner.counters().tc_received;
+    const CycleOutput out = b.cycle();
+    CHECK(b.runner.counters().tc_received - received_before <= 1u);  // at most one TC taken
+    for (size_t k = acks_before; k < b.sink.acks().size(); ++k) ack_cycle.push_back(c);
+    const bool has = (out.flags & out_flags::kNoTable) == 0u;  // (table_id needs a phase: no GPS here)
+    if (has && switch_cycle < 0) switch_cycle = c;
+    if (switch_cycle >= 0) CHECK(has);
+  }
+  LONGS_EQUAL(n_tc, ack_cycle.size());
+  for (int i = 0; i < 7; ++i) LONGS_EQUAL(expected_ack[i], ack_cycle[static_cast<size_t>(i)]);
+  LONGS_EQUAL(expected_switch, switch_cycle);
   LONGS_EQUAL(31, b.comp.table().table_id);
   const std::vector<AckTm> acks = b.sink.acks();
-  LONGS_EQUAL(n_tc, acks.size());
   for (size_t i = 0; i < acks.size(); ++i) {
     LONGS_EQUAL(0, acks[i].reason);
     LONGS_EQUAL(i, acks[i].tc_seq_count);
@@ -212,6 +246,12 @@ TEST(UplinkRunner, FullLifecycleThroughPackets) {
   LONGS_EQUAL(1, b.sink.count(TableEventId::Loaded));
   LONGS_EQUAL(1, b.sink.count(TableEventId::ValidatedOk));
   LONGS_EQUAL(1, b.sink.count(TableEventId::Activated));
+  for (const Packet& p : b.sink.tm) {  // the activated event carries the switch cycle's epoch
+    EventTm e{};
+    if (decodeEventTm(p.data(), p.size(), e) == Reject::None && e.event.id == TableEventId::Activated) {
+      DOUBLES_EQUAL(kT + 0.1 * switch_cycle, e.t_s, 1e-3);  // t accumulates 0.1 s steps
+    }
+  }
   LONGS_EQUAL(n_tc, b.runner.counters().tc_received);
 }
 
@@ -225,6 +265,9 @@ TEST(UplinkRunner, BadTelecommandsAcknowledgedRejected) {
   Packet& p = b.tc.q.back();
   putU16(p.data() + p.size() - 2, crc16Ccitt(p.data(), p.size() - 2));
   b.command(simpleCmd(TcCode::Validate, 1));
+  b.cycle();
+  LONGS_EQUAL(1, b.sink.acks().size());  // one TC per cycle
+  b.cycle();
   b.cycle();
   const std::vector<AckTm> acks = b.sink.acks();
   LONGS_EQUAL(3, acks.size());
@@ -249,12 +292,11 @@ TEST(UplinkRunner, DumpAndReloadEqualsOriginal) {
   b.command(d);
   b.command(simpleCmd(TcCode::Validate, 41));
   b.command(simpleCmd(TcCode::Activate, 41));
-  b.cycle();
-  b.cycle();
+  b.runUntilIdle();
   LONGS_EQUAL(41, b.comp.table().table_id);
   d.dump_which = DumpWhich::Active;
   b.command(d);
-  b.cycle();
+  b.runUntilIdle();
   Packet inactive(img.size(), 0), active(img.size(), 0);
   int segs[2] = {0, 0};
   for (const Packet& p : b.sink.tm) {
@@ -266,7 +308,7 @@ TEST(UplinkRunner, DumpAndReloadEqualsOriginal) {
     std::memcpy(dst.data() + t.offset, t.data, t.length);
     ++segs[t.which];
   }
-  const int expect = static_cast<int>((img.size() + 199) / 200);
+  const int expect = static_cast<int>((img.size() + 127) / 128);  // 200 asked, capped at 128
   LONGS_EQUAL(expect, segs[0]);
   LONGS_EQUAL(expect, segs[1]);
   CHECK(inactive == img);
@@ -275,8 +317,7 @@ TEST(UplinkRunner, DumpAndReloadEqualsOriginal) {
   MemStore nv2;
   Board c(nv2);
   c.upload(active, 41, 999);
-  c.cycle();
-  c.cycle();
+  c.runUntilIdle();
   LONGS_EQUAL(41, c.comp.table().table_id);
   for (const AckTm& a : c.sink.acks()) LONGS_EQUAL(0, a.reason);
 }
@@ -358,7 +399,7 @@ TEST(UplinkRunner, StatusReport) {
   const Packet img = makeImage(81);
   b.command(loadCmd(81, img, 0, 100));
   b.command(simpleCmd(TcCode::Status, 0));
-  b.cycle();
+  b.runUntilIdle();
   int found = 0;
   for (const Packet& p : b.sink.tm) {
     StatusTm s{};

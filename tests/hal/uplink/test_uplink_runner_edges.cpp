@@ -43,6 +43,15 @@ struct Board {
     runner.runCycle(t, out);
     t += 0.1;
   }
+  int runUntilIdle(int max_cycles = 3000) {
+    int n = 0;
+    while (n < max_cycles && (tc.next < tc.q.size() || svc.tcInProgress() || svc.status(comp).activation_pending)) {
+      cycle();
+      ++n;
+    }
+    CHECK(n < max_cycles);
+    return n;
+  }
 };
 }  // namespace
 
@@ -61,14 +70,16 @@ TEST(UplinkRunnerEdges, PortErrorCountedAndRetriedNextCycle) {
   LONGS_EQUAL(1, b.sink.acks().size());
 }
 
-// At most kMaxTcPerCycle TCs per cycle; the rest are handled the next cycle, in order.
+// At most kMaxTcPerCycle (one) TC per cycle; the rest wait in the port's queue and come one per
+// cycle, in order, each acknowledged once.
 TEST(UplinkRunnerEdges, TelecommandsBeyondTheCycleBoundWait) {
   Board b;
-  const int n = CycleRunner::kMaxTcPerCycle + 4;
+  const int n = 5;
   for (int i = 0; i < n; ++i) b.command(simpleCmd(TcCode::Status, 0));
   b.cycle();
   LONGS_EQUAL(CycleRunner::kMaxTcPerCycle, b.runner.counters().tc_received);
-  b.cycle();
+  LONGS_EQUAL(1, b.sink.acks().size());
+  LONGS_EQUAL(n - 1, b.runUntilIdle());
   const std::vector<AckTm> acks = b.sink.acks();
   LONGS_EQUAL(n, acks.size());
   for (int i = 0; i < n; ++i) LONGS_EQUAL(i, acks[static_cast<size_t>(i)].tc_seq_count);
@@ -82,7 +93,7 @@ TEST(UplinkRunnerEdges, ShortPacketsAcknowledgedWithZeros) {
   b.command(simpleCmd(TcCode::Status, 0));
   b.tc.q[0].resize(3);   // not a header
   b.tc.q[1].resize(13);  // header and CUC, no code
-  b.cycle();
+  b.runUntilIdle();
   const std::vector<AckTm> acks = b.sink.acks();
   LONGS_EQUAL(2, acks.size());
   LONGS_EQUAL(0, acks[0].tc_seq_count);
@@ -95,8 +106,8 @@ TEST(UplinkRunnerEdges, ShortPacketsAcknowledgedWithZeros) {
   LONGS_EQUAL(2, b.svc.status(b.comp).tc_rejected);
 }
 
-// Without a store the activation still happens (nothing saved); a dump segment above 999 octets
-// is sent in segments of 999 (the TC's bound, kMaxLoadSegmentBytes).
+// Without a store the activation still happens (nothing saved); a dump segment above 128 octets
+// is sent in segments of 128 (TableService::kMaxDumpSegmentBytes: one per cycle).
 TEST(UplinkRunnerEdges, NoStoreAndDumpSegmentCapped) {
   Board b;
   const Packet img = makeImage(51);
@@ -106,19 +117,21 @@ TEST(UplinkRunnerEdges, NoStoreAndDumpSegmentCapped) {
   }
   b.command(simpleCmd(TcCode::Validate, 51));
   b.command(simpleCmd(TcCode::Activate, 51));
-  b.cycle();
-  b.cycle();
+  b.runUntilIdle();
   CHECK(b.comp.hasTable());
   LONGS_EQUAL(51, b.comp.table().table_id);
   TableCommand d = simpleCmd(TcCode::Dump, 0);
   d.dump_which = DumpWhich::Active;
   d.dump_segment_bytes = 1500;
   b.command(d);
-  b.cycle();
+  b.runUntilIdle();
   const std::vector<DumpTm> dumps = b.sink.dumps();
-  LONGS_EQUAL(2, dumps.size());
-  LONGS_EQUAL(999, dumps[0].length);
-  LONGS_EQUAL(img.size() - 999u, dumps[1].length);
-  CHECK(std::memcmp(dumps[0].data, img.data(), 999) == 0);
-  CHECK(std::memcmp(dumps[1].data, img.data() + 999, img.size() - 999u) == 0);
+  const size_t seg = TableService::kMaxDumpSegmentBytes;
+  LONGS_EQUAL((img.size() + seg - 1) / seg, dumps.size());
+  for (size_t i = 0; i < dumps.size(); ++i) {
+    LONGS_EQUAL(i * seg, dumps[i].offset);
+    LONGS_EQUAL(i + 1 < dumps.size() ? seg : img.size() - i * seg, dumps[i].length);
+    CHECK(std::memcmp(dumps[i].data, img.data() + i * seg, dumps[i].length) == 0);
+  }
+  LONGS_EQUAL(1, b.sink.acks().size() - 4u);  // the DUMP's one ack (after 2 LOADs, VALIDATE, ACTIVATE)
 }
