@@ -23,7 +23,7 @@ check 0 "lfe-bench --help" "$bin/lfe-bench" --help
 check 1 "replay of a missing file" "$bin/lfe-sim" replay --telemetry /nonexistent --out "$out/x.csv"
 grep -q "nonexistent" "$out/stderr" || { echo "FAIL: error does not name the missing file"; fail=$((fail + 1)); }
 printf 'not a table' >"$out/bad-table.bin"
-"$bin/lfe-sim" simple --out "$out/rec" --duration 5 2>/dev/null
+"$bin/lfe-sim" simple --out "$out/rec" --duration 40 2>/dev/null  # the uplink checks: a 1,292-octet table takes ~22 s (UPL-019)
 check 1 "replay with a corrupt table" "$bin/lfe-sim" replay --telemetry "$out/rec/telemetry.bin" --table "$out/bad-table.bin" --out "$out/x.csv"
 grep -q "rejected" "$out/stderr" || { echo "FAIL: corrupt table error does not say rejected"; fail=$((fail + 1)); }
 check 1 "lfe-sim with no command" "$bin/lfe-sim"
@@ -47,11 +47,11 @@ check 1 "lfe-ground table build of a missing model" "$bin/lfe-ground" table buil
 # commanded time; a restart from the store restores it; a corrupt image is refused before uplink.
 check 0 "lfe-ground uplink --help" "$bin/lfe-ground" uplink --help
 check 0 "lfe-ground uplink" "$bin/lfe-ground" uplink --table "$out/rebuilt.bin" --out "$out/tc.bin" --max-packet 300 \
-  --start 1400000001 --spacing 0.2 --activate-at 1400000004 --table-id 1
+  --start 1400000001 --spacing 0.2 --activate-at 1400000025 --table-id 1
 rm -f "$out/store.bin"  # a fresh board: the store of an earlier run would be restored
 check 0 "replay --commands --store" "$bin/lfe-sim" replay --telemetry "$out/rec/telemetry.bin" --commands "$out/tc.bin" \
   --store "$out/store.bin" --out "$out/up.csv" --quiet
-grep -q "table_id 0 -> 1 at cycle .* (t=1400000004.0)" "$out/stderr" || { echo "FAIL: no table switch at the commanded time"; cat "$out/stderr"; fail=$((fail + 1)); }
+grep -q "table_id 0 -> 1 at cycle .* (t=1400000025.0)" "$out/stderr" || { echo "FAIL: no table switch at the commanded time"; cat "$out/stderr"; fail=$((fail + 1)); }
 grep -q "acks: accepted=" "$out/stderr" || { echo "FAIL: replay summary lacks the acks"; fail=$((fail + 1)); }
 check 0 "replay --store (restart)" "$bin/lfe-sim" replay --telemetry "$out/rec/telemetry.bin" --store "$out/store.bin" \
   --out "$out/up2.csv" --quiet
@@ -66,7 +66,7 @@ check 1 "lfe-ground uplink with another table id" "$bin/lfe-ground" uplink --tab
 check 0 "lfe-ground table from-dump --help" "$bin/lfe-ground" table from-dump --help
 dump_cycle() {  # image tc tm: uplink with a DUMP after the activation, replay on a fresh board
   check 0 "lfe-ground uplink --dump-at ($1)" "$bin/lfe-ground" uplink --table "$1" --out "$2" --max-packet 300 \
-    --start 1400000001 --spacing 0.2 --activate-at 1400000003 --dump-at 1400000003.5
+    --start 1400000001 --spacing 0.2 --activate-at 1400000025 --dump-at 1400000026
   check 0 "replay with a DUMP ($2)" "$bin/lfe-sim" replay --telemetry "$out/rec/telemetry.bin" --commands "$2" \
     --tm "$3" --out "$out/upd.csv" --quiet
 }
@@ -95,7 +95,7 @@ while at + 6 <= len(s):
 open(sys.argv[2], "wb").write(s)
 PY
 check 1 "from-dump with a refused segment" "$bin/lfe-ground" table from-dump --tm "$out/tm-gap.bin" --out "$out/x.bin"
-grep -q "incomplete: 275 octets missing in 1 gap(s): 275..549 (1 dump packet(s) refused by the TM decoder)" "$out/stderr" || {
+grep -q "incomplete: 128 octets missing in 1 gap(s): 128..255 (1 dump packet(s) refused by the TM decoder)" "$out/stderr" || {
   echo "FAIL: gap not reported"; cat "$out/stderr"; fail=$((fail + 1)); }
 # lfe-sim generate and lfe-ground evaluate-internal (GEN, FIT-1xx): help, a bad scenario names the
 # field, a short run writes the documented files, the true model assesses cleanly.
