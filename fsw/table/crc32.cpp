@@ -1,5 +1,7 @@
-// CRC-32/ISO-HDLC, reflected, processed one nibble at a time (16-entry table: 64 bytes of rodata,
-// two lookups per byte; a 3.3 kB table image takes a few microseconds).
+// CRC-32/ISO-HDLC, reflected, processed one octet at a time with a 256-entry table built at compile
+// time (1 KiB of rodata, one lookup per octet: about 6 instructions per octet, so that the
+// uplink's 64-octet CRC slice per cycle stays within its few hundred instructions; the 16-entry
+// nibble table it replaces cost about twice as much).
 #include "table/crc32.hpp"
 
 #include "common/poison.hpp"
@@ -8,12 +10,23 @@ namespace lfe {
 
 namespace {
 
-// kNibble[i] = CRC register after shifting the 4-bit value i through the reflected polynomial
-// 0xEDB88320 four times (i.e. the classic 256-entry table restricted to multiples of 16).
-constexpr uint32_t kNibble[16] = {
-    0x00000000u, 0x1DB71064u, 0x3B6E20C8u, 0x26D930ACu, 0x76DC4190u, 0x6B6B51F4u,
-    0x4DB26158u, 0x5005713Cu, 0xEDB88320u, 0xF00F9344u, 0xD6D6A3E8u, 0xCB61B38Cu,
-    0x9B64C2B0u, 0x86D3D2D4u, 0xA00AE278u, 0xBDBDF21Cu};
+struct Crc32Table {
+  uint32_t v[256];
+};
+
+// v[i] = CRC register after shifting the octet i through the reflected polynomial 0xEDB88320.
+constexpr Crc32Table makeTable() {
+  Crc32Table t{};
+  for (uint32_t i = 0; i < 256u; ++i) {
+    uint32_t c = i;
+    for (int k = 0; k < 8; ++k) c = (c & 1u) != 0u ? (c >> 1) ^ 0xEDB88320u : c >> 1;
+    t.v[i] = c;
+  }
+  return t;
+}
+
+constexpr Crc32Table kTable = makeTable();
+static_assert(kTable.v[1] == 0x77073096u && kTable.v[255] == 0x2D02EF8Du, "CRC-32 table");
 
 }  // namespace
 
@@ -23,9 +36,7 @@ uint32_t crc32Update(uint32_t reg, const uint8_t* data, size_t len) {
     len = 0;
   }
   for (size_t i = 0; i < len; ++i) {
-    crc ^= static_cast<uint32_t>(data[i]);
-    crc = (crc >> 4) ^ kNibble[crc & 0x0Fu];
-    crc = (crc >> 4) ^ kNibble[crc & 0x0Fu];
+    crc = (crc >> 8) ^ kTable.v[(crc ^ static_cast<uint32_t>(data[i])) & 0xFFu];
   }
   return crc;
 }

@@ -19,7 +19,7 @@ uint32_t crc32Update(uint32_t reg, const uint8_t* data, size_t len);
 // The CRC of everything fed so far.
 constexpr uint32_t crc32Final(uint32_t reg) { return reg ^ 0xFFFFFFFFu; }
 
-// CRC over len bytes at data (nullptr allowed when len is 0). Table-driven, 16-entry nibble table.
+// CRC over len bytes at data (nullptr allowed when len is 0). Table-driven, 256-entry octet table.
 uint32_t crc32(const uint8_t* data, size_t len);
 
 }  // namespace lfe

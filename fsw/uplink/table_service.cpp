@@ -200,12 +200,26 @@ AckReason TableService::beginLoad(const TableCommand& cmd) {
 bool TableService::sliceLoad(AckReason& reason) {
   const size_t left = static_cast<size_t>(end_) - pos_;
   const size_t stop = left < kSliceOctets ? end_ : pos_ + kSliceOctets;
+  const uint8_t* src = load_data_;  // src[i - off]: image octet i
+  const size_t off = load_offset_;
+  uint8_t* bitmap = standby_.loaded;
   if (job_ == Job::LoadCheck) {
-    for (size_t i = pos_; i < stop; ++i) {
-      if (loaded(i) && buf_[i] != load_data_[i - load_offset_]) {
-        reason = AckReason::SegmentConflict;  // nothing written
-        return true;
+    unsigned differ = 0u;
+    if (state_ != BufferState::Loading) {  // every octet is loaded: a plain comparison
+      for (size_t i = pos_; i < stop; ++i) differ |= static_cast<unsigned>(buf_[i] ^ src[i - off]);
+    } else {
+      for (size_t i = pos_; i < stop; ++i) {
+        const unsigned mask = bitmap[i >> 3];
+        if (mask == 0u) {  // none of these 8 octets loaded: nothing to compare
+          i |= 7u;
+          continue;
+        }
+        if (((mask >> (i & 7u)) & 1u) != 0u) differ |= static_cast<unsigned>(buf_[i] ^ src[i - off]);
       }
+    }
+    if (differ != 0u) {
+      reason = AckReason::SegmentConflict;  // nothing written
+      return true;
     }
     pos_ = static_cast<uint16_t>(stop);
     if (pos_ < end_) return false;
@@ -218,9 +232,23 @@ bool TableService::sliceLoad(AckReason& reason) {
     return false;
   }
   for (size_t i = pos_; i < stop; ++i) {
-    if (!loaded(i)) {
-      buf_[i] = load_data_[i - load_offset_];
-      standby_.loaded[i >> 3] = static_cast<uint8_t>(standby_.loaded[i >> 3] | (1u << (i & 7u)));
+    const size_t g = i >> 3;
+    const unsigned mask = bitmap[g];
+    if (mask == 0xFFu) {  // all 8 loaded
+      i |= 7u;
+      continue;
+    }
+    if (mask == 0u && (i & 7u) == 0u && i + 8u <= stop) {  // a whole group of new octets
+      for (size_t k = 0; k < 8u; ++k) buf_[i + k] = src[i + k - off];
+      bitmap[g] = 0xFFu;
+      bytes_loaded_ = static_cast<uint16_t>(bytes_loaded_ + 8u);
+      i += 7u;
+      continue;
+    }
+    const unsigned bit = 1u << (i & 7u);
+    if ((mask & bit) == 0u) {
+      buf_[i] = src[i - off];
+      bitmap[g] = static_cast<uint8_t>(mask | bit);
       ++bytes_loaded_;
     }
   }
