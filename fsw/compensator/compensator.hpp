@@ -67,6 +67,12 @@ class Compensator {
   // Validate, then decode in place, a coefficient table image. The previous table stays on
   // failure. No decoded copy on the stack (TBL-015).
   TableStatus installTable(const uint8_t* image, size_t length);
+  // The uplink's bounded switch (fsw/uplink, docs/design/uplink.md "Atomic switch, bounded"):
+  // installs a table decoded and validated beforehand (TableChecker over several cycles), by a
+  // copy and the set plan; no decode, no check of the coefficients. The previous table stays if
+  // the header fields the cycle indexes by are out of range (BadHarmonicCount, BadReference,
+  // BadPhaseSource, BadSetMask).
+  TableStatus installDecoded(const CoefficientTable& table);
   bool hasTable() const { return has_table_; }
   const CoefficientTable& table() const { return table_; }
 

@@ -141,12 +141,32 @@ struct UplinkLog {
 // The table service's share of one cycle, before comp.step: the per-cycle entry (a due activation),
 // the TCs released by this cycle, the events taken. All the uplink driving is here, so that the
 // service's coming bounded-slice work (a new per-cycle call) is added in one place.
+// The next TC may go up: its time has come, and a DUMP of the active table waits for a pending
+// activation to switch (the board refuses it busy meanwhile, as an operator would wait for the
+// activated event).
+bool mayRelease(const lfe::TableService& svc, const lfe::Compensator& comp, int k, int cycle) {
+  if (k >= g_n_tcs || g_tcs[k].cycle > cycle) return false;
+  return !(g_tcs[k].cmd.code == lfe::TcCode::Dump &&
+           (svc.tcInProgress() || svc.status(comp).activation_pending));
+}
+
 void uplinkCycle(lfe::TableService& svc, lfe::Compensator& comp, double t_s, int cycle, UplinkLog& log) {
+  // As the board's runner does it (hal/runner/cycle_runner.cpp serviceTelecommands): the switch,
+  // one slice of the TC in progress (or of a pending activation's verification), and a new TC
+  // only in a cycle that worked on none.
   if (svc.cycleBoundary(t_s, comp)) log.activated_cycle = cycle;
-  while (log.next < g_n_tcs && g_tcs[log.next].cycle <= cycle) {
-    uint8_t detail = 0;
-    const lfe::AckReason r = svc.handle(g_tcs[log.next].cmd, t_s, comp, detail);
+  const bool had_tc = svc.tcInProgress();
+  lfe::AckReason r = lfe::AckReason::Accepted;
+  uint8_t detail = 0;
+  if (svc.runSlice(comp, r, detail) && had_tc) {
     (r == lfe::AckReason::Accepted ? log.accepted : log.refused)++;
+  }
+  lfe::DumpSegment seg{};
+  (void)svc.takeDumpSegment(seg);
+  if (!had_tc && mayRelease(svc, comp, log.next, cycle)) {
+    if (svc.begin(g_tcs[log.next].cmd, t_s, comp, r, detail)) {
+      (r == lfe::AckReason::Accepted ? log.accepted : log.refused)++;
+    }
     ++log.next;
   }
   lfe::TableEvent ev[lfe::TableService::kMaxEvents];
@@ -201,6 +221,7 @@ bool prepareUplink(const uint8_t* image, size_t len, uint16_t table_id, int firs
 class Queue final : public lfe::hal::StarSensorPort, public lfe::hal::GpsPort, public lfe::hal::TelecommandPort {
  public:
   void clear() { n_ = head_ = 0; }
+  bool drained() const { return head_ == n_; }
   void push(const uint8_t* p, size_t len) {
     if (n_ < kCap) {
       ptr_[n_] = p;
@@ -418,12 +439,12 @@ bool runRunner(int n, bool stress) {
     const bool with_gps = stress ? stressGps(i, n) : c.has_gps;
     star.clear();
     gps.clear();
-    tc.clear();
+    if (tc.drained()) tc.clear();  // TCs wait in the queue until the runner takes them
     for (int h = 0; h < 3; ++h) {
       if (heads & (1u << h)) star.push(pkt[h], lfe::hal::encodeStarSample(c.star[h], pkt[h], sizeof pkt[h]));
     }
     if (with_gps) gps.push(pkt[3], lfe::hal::encodeGpsFix(c.gps, pkt[3], sizeof pkt[3]));
-    while (stress && log.next < g_n_tcs && g_tcs[log.next].cycle <= i) {
+    if (stress && tc.drained() && mayRelease(svc, comp, log.next, i)) {
       tc.push(g_tc_bytes[log.next], g_tc_len[log.next]);
       ++log.next;
     }

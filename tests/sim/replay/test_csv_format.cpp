@@ -61,7 +61,7 @@ std::string refRow(const lfe::CycleOutput& o, bool hex) {
   return s + "\n";
 }
 
-// Doubles of every kind: random bit patterns (any exponent, subnormals, NaNs with payloads),
+// Doubles of every kind: random bit patterns (any exponent, subnormals, quiet NaNs with payloads),
 // the special values, values of the replay's own ranges, and integers / halves (ties).
 double anyDouble(std::mt19937_64& rng) {
   static const double special[] = {0.0, -0.0, 1.0, -1.0, 0.5, 1e-300, 5e-324, -5e-324,
@@ -75,8 +75,14 @@ double anyDouble(std::mt19937_64& rng) {
   const uint64_t r = rng();
   switch (r % 5u) {
     case 0: {
+      // A signalling NaN is made quiet: a compiler may quieten one wherever it copies a double
+      // through the FPU (clang-14 does in this test), and the board's outputs are results of
+      // arithmetic, which are never signalling.
       double v;
-      const uint64_t bits = rng();
+      uint64_t bits = rng();
+      const bool nan = (bits & 0x7FF0000000000000ULL) == 0x7FF0000000000000ULL &&
+                       (bits & 0x000FFFFFFFFFFFFFULL) != 0u;
+      if (nan) bits |= 0x0008000000000000ULL;
       std::memcpy(&v, &bits, sizeof v);
       return v;
     }
