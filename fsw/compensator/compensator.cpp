@@ -203,7 +203,7 @@ Reject Compensator::ingestStar(const StarSample& sample) {
   Reject reason = Reject::None;
   // The checks in their documented order (docs/design/compensator.md): two of them give
   // OutOfRange, in different places of the order.
-  // NOLINTNEXTLINE(bugprone-branch-clone)
+  // NOLINTBEGIN(bugprone-branch-clone)
   if ((sample.status & star_status::kAttitudeValid) == 0u) {
     reason = Reject::SensorInvalid;
   } else if (!std::isfinite(sample.t_s)) {
@@ -215,6 +215,7 @@ Reject Compensator::ingestStar(const StarSample& sample) {
   } else if (sample.t_s > future_after_s_) {
     reason = Reject::OutOfRange;
   }
+  // NOLINTEND(bugprone-branch-clone)
   if (reason != Reject::None) {
     ++counters_.rejected[h][static_cast<unsigned>(reason)];
     return reason;
@@ -239,7 +240,7 @@ Reject Compensator::ingestGps(const GpsFix& fix) {
   Reject reason = Reject::None;
   OrbitPhase phase{0.0, 1.0, 0.0, 0.0};
   // The checks in their documented order (docs/design/compensator.md): several give OutOfRange.
-  // NOLINTNEXTLINE(bugprone-branch-clone)
+  // NOLINTBEGIN(bugprone-branch-clone)
   if ((fix.status & gps_status::kFixValid) == 0u) {
     reason = Reject::SensorInvalid;
   } else if (!std::isfinite(fix.t_s)) {
@@ -256,6 +257,7 @@ Reject Compensator::ingestGps(const GpsFix& fix) {
              !phaseContinues(gps_phase_, fix.t_s - gps_t_s_, phase.u_rad)) {
     reason = Reject::OutOfRange;  // a position jump (CMP-013)
   }
+  // NOLINTEND(bugprone-branch-clone)
   if (reason == Reject::None) {
     have_gps_ = true;
     gps_t_s_ = fix.t_s;

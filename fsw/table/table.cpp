@@ -448,15 +448,15 @@ size_t TableEncoder::start(const CoefficientTable& table, uint8_t* buf, size_t c
   if (buf == nullptr || table.harmonics > kMaxHarmonics) {
     return 0;
   }
-  const size_t size = tableImageSize(static_cast<int>(table.harmonics), setCount(table.set_mask));
-  if (size == 0u || cap < size) {
+  const size_t image_size = tableImageSize(static_cast<int>(table.harmonics), setCount(table.set_mask));
+  if (image_size == 0u || cap < image_size) {
     return 0;
   }
   table_ = &table;
   buf_ = buf;
-  size_ = static_cast<uint16_t>(size);
-  body_end_ = static_cast<uint16_t>(size - kTableCrcSize);
-  return size;
+  size_ = static_cast<uint16_t>(image_size);
+  body_end_ = static_cast<uint16_t>(image_size - kTableCrcSize);
+  return image_size;
 }
 
 bool TableEncoder::step() {

@@ -11,8 +11,6 @@ namespace lfe {
 TableService::TableService()
     : buf_(),
       standby_(),
-      checker_(),
-      encoder_(),
       state_(BufferState::Empty),
       table_id_(0),
       image_length_(0),

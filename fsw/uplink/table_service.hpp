@@ -203,10 +203,6 @@ class TableService {
   }
   void count(AckReason r);
   void clear();
-  bool loaded(size_t i) const {
-    return state_ != BufferState::Loading ||
-           ((static_cast<unsigned>(standby_.loaded[i >> 3]) >> (i & 7u)) & 1u) != 0u;
-  }
 
   uint8_t buf_[kMaxValidTableImageSize];
   union Standby {  // Loading: the bitmap; from VALIDATE on: the decoded table

@@ -36,7 +36,7 @@ TEST_GROUP(TableServiceSlices) {
   std::vector<DumpSegment> dumped;
   // Begins cmd, then one slice per cycle until it completes. Returns the number of slices (0: the
   // TC completed in begin()); reason/detail: its acknowledgement.
-  int run(const TableCommand& c, double t = kT) {
+  int runTc(const TableCommand& c, double t = kT) {
     dumped.clear();
     if (svc.begin(c, t, comp, reason, detail)) return 0;
     for (int k = 1; k <= TableService::kMaxSlicesPerTc; ++k) {
@@ -54,9 +54,9 @@ TEST_GROUP(TableServiceSlices) {
   }
   void loadLargest(uint16_t id, const std::vector<uint8_t>& img) {
     LONGS_EQUAL(kImage, img.size());
-    LONGS_EQUAL(ceilDiv(999, 64), run(loadCmd(id, img, 0, 999)));           // copy only
+    LONGS_EQUAL(ceilDiv(999, 64), runTc(loadCmd(id, img, 0, 999)));           // copy only
     CHECK(reason == AckReason::Accepted);
-    LONGS_EQUAL(2 * ceilDiv(kImage - 999, 64), run(loadCmd(id, img, 999, kImage - 999)));  // compare, copy
+    LONGS_EQUAL(2 * ceilDiv(kImage - 999, 64), runTc(loadCmd(id, img, 999, kImage - 999)));  // compare, copy
     CHECK(reason == AckReason::Accepted);
     CHECK(svc.bufferState() == BufferState::Complete);
   }
@@ -74,17 +74,17 @@ TEST_GROUP(TableServiceSlices) {
 TEST(TableServiceSlices, LatenciesOfTheLargestImage) {
   const std::vector<uint8_t> img = makeImage(5);
   loadLargest(5, img);
-  LONGS_EQUAL(ceilDiv(999, 64), run(loadCmd(5, img, 0, 999)));  // a retransmission: compared only
+  LONGS_EQUAL(ceilDiv(999, 64), runTc(loadCmd(5, img, 0, 999)));  // a retransmission: compared only
   CHECK(reason == AckReason::Accepted);
-  LONGS_EQUAL(kCheckSlices + kSealSlices, run(simpleCmd(TcCode::Validate, 5)));  // 48 + 27 = 75
+  LONGS_EQUAL(kCheckSlices + kSealSlices, runTc(simpleCmd(TcCode::Validate, 5)));  // 48 + 27 = 75
   CHECK(reason == AckReason::Accepted);
   CHECK(svc.bufferState() == BufferState::Validated);
-  LONGS_EQUAL(kVerifySlices, run(simpleCmd(TcCode::Activate, 5)));  // 24 + 27 = 51
+  LONGS_EQUAL(kVerifySlices, runTc(simpleCmd(TcCode::Activate, 5)));  // 24 + 27 = 51
   CHECK(reason == AckReason::Accepted);
   CHECK(svc.status(comp).activation_pending);
-  LONGS_EQUAL(0, run(simpleCmd(TcCode::Status, 0)));
+  LONGS_EQUAL(0, runTc(simpleCmd(TcCode::Status, 0)));
   CHECK(reason == AckReason::Accepted);
-  LONGS_EQUAL(0, run(simpleCmd(TcCode::Validate, 5)));
+  LONGS_EQUAL(0, runTc(simpleCmd(TcCode::Validate, 5)));
   CHECK(reason == AckReason::Busy);
   int k = 1;
   while (!cycle(kT + 0.1 * k) && k < 500) ++k;
@@ -94,7 +94,7 @@ TEST(TableServiceSlices, LatenciesOfTheLargestImage) {
   TableCommand d = simpleCmd(TcCode::Dump, 0);
   d.dump_which = DumpWhich::Active;
   d.dump_segment_bytes = 999;  // capped at 128 octets per segment (one per cycle)
-  LONGS_EQUAL(1 + 21 + ceilDiv(kImage - 4, 64) + ceilDiv(kImage, 128), run(d));
+  LONGS_EQUAL(1 + 21 + ceilDiv(kImage - 4, 64) + ceilDiv(kImage, 128), runTc(d));
   CHECK(reason == AckReason::Accepted);
   LONGS_EQUAL(ceilDiv(kImage, 128), dumped.size());
   std::vector<uint8_t> back(kImage, 0);
@@ -105,7 +105,7 @@ TEST(TableServiceSlices, LatenciesOfTheLargestImage) {
     std::memcpy(back.data() + s.offset, s.data, s.length);
   }
   CHECK(back == img);  // TBL-001: the re-encoded table is the uplinked image
-  LONGS_EQUAL(0, run(simpleCmd(TcCode::Abort, 0)));
+  LONGS_EQUAL(0, runTc(simpleCmd(TcCode::Abort, 0)));
   CHECK(reason == AckReason::BufferEmpty);
 }
 
@@ -117,7 +117,7 @@ TEST(TableServiceSlices, LateConflictWritesNothing) {
   std::vector<uint8_t> other = img;
   other[998] ^= 0x01u;  // the last octet of the overlap
   TableCommand c = loadCmd(6, other, 500, 996);  // overlaps 500..998, then 497 new octets
-  LONGS_EQUAL(ceilDiv(499, 64), run(c));
+  LONGS_EQUAL(ceilDiv(499, 64), runTc(c));
   CHECK(reason == AckReason::SegmentConflict);
   LONGS_EQUAL(999, svc.status(comp).inactive_bytes_loaded);
   CHECK(std::memcmp(svc.image(), img.data(), 999) == 0);
@@ -134,7 +134,7 @@ TEST(TableServiceSlices, SlicedValidationEqualsValidateTable) {
   for (size_t bit = 0; bit < img.size() * 8; ++bit) {
     raw[bit / 8] ^= static_cast<uint8_t>(1u << (bit % 8));
     const TableStatus expected = validateTable(raw, img.size(), nullptr);
-    CHECK(run(simpleCmd(TcCode::Validate, 8)) > 0);
+    CHECK(runTc(simpleCmd(TcCode::Validate, 8)) > 0);
     CHECK(reason == AckReason::ValidationFailed);
     LONGS_EQUAL(static_cast<int>(expected), detail);
     raw[bit / 8] ^= static_cast<uint8_t>(1u << (bit % 8));
@@ -152,7 +152,7 @@ TEST(TableServiceSlices, SlicedValidationEqualsValidateTable) {
       const uint32_t crc = crc32(raw, 1492);
       for (int i = 0; i < 4; ++i) raw[1492 + i] = static_cast<uint8_t>(crc >> (24 - 8 * i));
       const TableStatus expected = validateTable(raw, img.size(), nullptr);
-      (void)run(simpleCmd(TcCode::Validate, 8));
+      (void)runTc(simpleCmd(TcCode::Validate, 8));
       if (expected == TableStatus::Ok) {
         CHECK(reason == AckReason::Accepted);
       } else {
@@ -163,7 +163,7 @@ TEST(TableServiceSlices, SlicedValidationEqualsValidateTable) {
       for (int i = 0; i < 4; ++i) raw[1492 + i] = static_cast<uint8_t>(crc_keep >> (24 - 8 * i));
     }
   }
-  CHECK(run(simpleCmd(TcCode::Validate, 8)) > 0);  // the intact image validates again
+  CHECK(runTc(simpleCmd(TcCode::Validate, 8)) > 0);  // the intact image validates again
   CHECK(reason == AckReason::Accepted);
   // The standby is what decodeTable gives, octet for octet.
   CoefficientTable decoded;
