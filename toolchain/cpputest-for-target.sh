@@ -10,21 +10,10 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 [ -f "$prefix/lib/libCppUTest.a" ] && exit 0
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-mkdir -p "$work/sources.list.d" "$work/lists/partial" "$work/src"
-found=0
-for f in /etc/apt/sources.list.d/*.sources; do
-  [ -f "$f" ] || continue
-  sed 's/^Types:.*/Types: deb-src/' "$f" >"$work/sources.list.d/$(basename "$f")"; found=1
-done
-for f in /etc/apt/sources.list /etc/apt/sources.list.d/*.list; do
-  [ -f "$f" ] || continue
-  grep -E '^deb ' "$f" | sed 's/^deb /deb-src /' >"$work/sources.list.d/$(basename "$f" .list)-src.list" || true
-  found=1
-done
-[ $found -eq 1 ] || { echo "cpputest-for-target: no apt sources found" >&2; exit 1; }
-apt_opts=(-o Dir::Etc::SourceList=/dev/null -o "Dir::Etc::SourceParts=$work/sources.list.d"
-          -o "Dir::State::Lists=$work/lists" -o APT::Sandbox::User=root)
-apt-get "${apt_opts[@]}" update -qq
+mkdir -p "$work/src"
+# shellcheck source=toolchain/deb-src.sh
+. "$root/toolchain/deb-src.sh"
+deb_src_setup "$work" || { echo "cpputest-for-target: no apt sources found" >&2; exit 1; }
 (cd "$work/src" && apt-get "${apt_opts[@]}" source -qq cpputest >/dev/null)
 src=$(find "$work/src" -maxdepth 1 -type d -name 'cpputest-*' | head -1)
 [ -n "$src" ] || { echo "cpputest-for-target: source package not unpacked" >&2; exit 1; }
