@@ -236,7 +236,7 @@ bool TableService::sliceLoad(AckReason& reason) {
       i |= 7u;
       continue;
     }
-    if (mask == 0u && (i & 7u) == 0u && i + 8u <= stop) {  // a whole group of new octets
+    if (mask == 0u && (i & 7u) == 0u && i + 8u <= stop) {  // a whole group of octets not loaded yet
       for (size_t k = 0; k < 8u; ++k) buf_[i + k] = src[i + k - off];
       bitmap[g] = 0xFFu;
       bytes_loaded_ = static_cast<uint16_t>(bytes_loaded_ + 8u);
