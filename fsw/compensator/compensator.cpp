@@ -110,7 +110,6 @@ Compensator::Compensator()
     : config_(defaultCompensatorConfig()),
       pair_geometry_(),
       configured_(false),
-      table_(),
       has_table_(false),
       abc_plan_(emptyPlan()),
       heads_(),
@@ -121,9 +120,10 @@ Compensator::Compensator()
       last_epoch_s_(0.0),
       stale_before_s_(-kNoLimit_s),
       future_after_s_(kNoLimit_s),
-      counters_() {
+      counters_(),
+      tables_(),
+      active_(0u) {
   for (int h = 0; h < kHeadCount; ++h) {
-    q_body_from_sensor_[h] = Quat::Identity();
     heads_[h].newest_t_s = -std::numeric_limits<double>::infinity();
   }
 }
@@ -154,9 +154,6 @@ ConfigStatus Compensator::configure(const CompensatorConfig& config) {
     }
   }
   config_ = config;
-  for (int h = 0; h < kHeadCount; ++h) {
-    q_body_from_sensor_[h] = q[h];
-  }
   for (int p = 0; p < kPairCount; ++p) {
     pair_geometry_[p] = geometry[p];
   }
@@ -164,18 +161,17 @@ ConfigStatus Compensator::configure(const CompensatorConfig& config) {
   return ConfigStatus::Ok;
 }
 
-// Validated first, then decoded in place: no second CoefficientTable (1,688 bytes) on the stack,
-// and the active table is untouched unless the image is valid (decodeTable leaves out unchanged
-// on a failure, and cannot fail on an image validateTable has just accepted).
+// Validated first, then decoded into the standby slot: no second CoefficientTable (1,688 bytes)
+// on the stack, and the active table is untouched unless the image is valid (decodeTable cannot
+// fail on an image validateTable has just accepted, and a decoded table passes activateStandby's
+// header checks).
 TableStatus Compensator::installTable(const uint8_t* image, size_t length) {
   TableStatus status = validateTable(image, length, nullptr);
   if (status == TableStatus::Ok) {
-    status = decodeTable(image, length, table_);
-    has_table_ = status == TableStatus::Ok;
-    abc_plan_ = emptyPlan();
-    if (has_table_) {
-      planSets(table_, 7u, 7u, abc_plan_);
-    }
+    status = decodeTable(image, length, standbyTable());
+  }
+  if (status == TableStatus::Ok) {
+    status = activateStandby();
   }
   return status;
 }
@@ -311,8 +307,9 @@ bool Compensator::alignHead(int head, double t_s, Quat& q_out, bool& extrapolate
 }
 
 bool Compensator::phaseAt(double t_s, double& u_rad, uint16_t& flags) const {
-  if (has_table_ && table_.phase_source == PhaseSource::Time) {
-    u_rad = timePhase(t_s, table_.t0_gps_s, table_.omega0_rad_s);
+  const CoefficientTable& table = tables_[active_];
+  if (has_table_ && table.phase_source == PhaseSource::Time) {
+    u_rad = timePhase(t_s, table.t0_gps_s, table.omega0_rad_s);
     return true;
   }
   const double age = t_s - gps_t_s_;
@@ -442,14 +439,15 @@ void Compensator::step(double t_s, CycleOutput& out) {
   // 4. Table and phase. The table applies when installed, inside its window and with a phase.
   double u_rad = 0.0;
   const bool phase_ok = phaseAt(t_s, u_rad, flags);
+  const CoefficientTable& table = tables_[active_];
   const CoefficientTable* active = nullptr;  // the table applied this cycle, if any
   if (!has_table_) {
     flags |= out_flags::kNoTable;
-  } else if (t_s < static_cast<double>(table_.valid_from_gps_s) ||
-             !(t_s < static_cast<double>(table_.valid_until_gps_s))) {
+  } else if (t_s < static_cast<double>(table.valid_from_gps_s) ||
+             !(t_s < static_cast<double>(table.valid_until_gps_s))) {
     flags |= out_flags::kTableOutOfWindow;
   } else if (phase_ok) {
-    active = &table_;
+    active = &table;
   }
 
   // 5. The sets this cycle needs, evaluated in one call over one set of harmonics: the plan made
@@ -516,7 +514,9 @@ void Compensator::step(double t_s, CycleOutput& out) {
     q_j2000_from_ref = pair[pairOf(used)].q_j2000_from_pair;
   } else if (used_heads == 1) {
     const int h = headOf(used);
-    q_j2000_from_ref = singleHeadAttitude(normalise(q_sensor[h]), q_body_from_sensor_[h]);
+    // The installation normalised as configure() checked it (the same expression, the same bits).
+    const Quat q_body_from_sensor = math::toEigen(config_.q_body_from_sensor[h]).normalized();
+    q_j2000_from_ref = singleHeadAttitude(normalise(q_sensor[h]), q_body_from_sensor);
   }
   if (mode_idx >= 0) {
     const double* a = angles_rad[mode_idx];
@@ -537,7 +537,7 @@ void Compensator::step(double t_s, CycleOutput& out) {
       q_j2000_from_cam = math::applyDatumCorrection(q_j2000_from_ref, angles_rad[ext_idx]);
       copy3(angles_rad[ext_idx], external_rad);
       flags |= out_flags::kExternalCorrected;
-      if (!(wrapTwoPi(u_rad - table_.ext_cover_start_rad) < table_.ext_cover_length_rad)) {
+      if (!(wrapTwoPi(u_rad - table.ext_cover_start_rad) < table.ext_cover_length_rad)) {
         flags |= out_flags::kExternalOutOfCoverage;
       }
     }
@@ -570,21 +570,18 @@ void Compensator::step(double t_s, CycleOutput& out) {
   ++counters_.cycles_by_mode[used & 7u];
 }
 
-// The uplink's bounded switch: what installTable does after its decode, without the decode. The
-// tiny-set mask (CMP-014) is not recomputed here (angleBoundRad over every set would cost more
-// than the switch may): 0 makes the cycle test the angles itself, which takes the same path (the
-// same bits) at a few instructions more per set.
-TableStatus Compensator::installDecoded(const CoefficientTable& table) {
+// The switch: header checks, the index, the set plan (installTable's last step too).
+TableStatus Compensator::activateStandby() {
+  const CoefficientTable& table = standbyTable();
   if (table.harmonics > kMaxHarmonics) return TableStatus::BadHarmonicCount;
   if (static_cast<uint8_t>(table.reference) > static_cast<uint8_t>(Pair::BC)) return TableStatus::BadReference;
   if (static_cast<uint8_t>(table.phase_source) > static_cast<uint8_t>(PhaseSource::ArgumentOfLatitude)) {
     return TableStatus::BadPhaseSource;
   }
   if ((table.set_mask & setBit(setOf(table.reference))) != 0u) return TableStatus::BadSetMask;
-  table_ = table;
+  active_ ^= 1u;
   has_table_ = true;
-  abc_plan_ = emptyPlan();
-  planSets(table_, 7u, 7u, abc_plan_);
+  planSets(tables_[active_], 7u, 7u, abc_plan_);
   return TableStatus::Ok;
 }
 

@@ -64,17 +64,27 @@ class Compensator {
 
   ConfigStatus configure(const CompensatorConfig& config);
 
-  // Validate, then decode in place, a coefficient table image. The previous table stays on
-  // failure. No decoded copy on the stack (TBL-015).
+  // Two table slots: the active one, which the cycle applies (table()), and the standby one,
+  // which a loader fills and checks while the cycle runs on the active one. Making the standby
+  // active switches an index at a cycle boundary: no copy, whatever the table's size.
+  //
+  // Validate a coefficient table image, decode it into the standby slot and make that active.
+  // The active table stays on failure. No decoded copy on the stack (TBL-015). It overwrites the
+  // standby slot: not for use while a table service holds a validated standby (on board it runs
+  // only at start, TableStore::restore).
   TableStatus installTable(const uint8_t* image, size_t length);
-  // The uplink's bounded switch (fsw/uplink, docs/design/uplink.md "Atomic switch, bounded"):
-  // installs a table decoded and validated beforehand (TableChecker over several cycles), by a
-  // copy and the set plan; no decode, no check of the coefficients. The previous table stays if
-  // the header fields the cycle indexes by are out of range (BadHarmonicCount, BadReference,
+  // The standby slot, for the uplink's table service (fsw/uplink, docs/design/uplink.md
+  // "Atomic switch, bounded"), which decodes and checks a table into it over several cycles and
+  // seals it by its CRC-32. The cycle never reads it.
+  CoefficientTable& standbyTable() { return tables_[active_ ^ 1u]; }
+  const CoefficientTable& standbyTable() const { return tables_[active_ ^ 1u]; }
+  // The bounded switch: the standby slot becomes the active table (the previous active one the
+  // standby) and the set plan is made; no decode, no check of the coefficients. Nothing changes
+  // if the header fields the cycle indexes by are out of range (BadHarmonicCount, BadReference,
   // BadPhaseSource, BadSetMask).
-  TableStatus installDecoded(const CoefficientTable& table);
+  TableStatus activateStandby();
   bool hasTable() const { return has_table_; }
-  const CoefficientTable& table() const { return table_; }
+  const CoefficientTable& table() const { return tables_[active_]; }
 
   // Inputs. Both return the reason (None = accepted) and count it.
   Reject ingestStar(const StarSample& sample);
@@ -127,12 +137,10 @@ class Compensator {
   bool alignHead(int head, double t_s, Quat& q_out, bool& extrapolated) const;
   bool phaseAt(double t_s, double& u_rad, uint16_t& flags) const;
 
-  CompensatorConfig config_;
-  Quat q_body_from_sensor_[kHeadCount];
+  CompensatorConfig config_;  // the single-head mode normalises its installations when used
   PairGeometry pair_geometry_[kPairCount];
   bool configured_;
 
-  CoefficientTable table_;
   bool has_table_;
   SetPlan abc_plan_;   // planSets for three heads and three pairs, made when the table is installed
 
@@ -147,6 +155,10 @@ class Compensator {
   double future_after_s_;   // samples newer than this are OutOfRange (last epoch + max_future_s)
 
   CompensatorCounters counters_;
+
+  // Last, so that the members above stay within the short load offsets of the flight targets.
+  CoefficientTable tables_[2];  // active: tables_[active_]; standby: the other
+  unsigned active_;
 };
 
 }  // namespace lfe

@@ -17,48 +17,28 @@ int clampHarmonics(int m) {
   return m > kMaxHarmonics ? kMaxHarmonics : m;
 }
 
-}  // namespace
-
-void computeHarmonics(double u_rad, int m, Harmonics& h) {
-  if (clampHarmonics(m) == 0) {
-    computeHarmonicsFromPhasor(1.0, 0.0, m, h);  // the model is a constant: no sinCos needed
+// The angle-addition recurrence: put(n, cos((n+1)u), sin((n+1)u)) for n = 0..m-1 from harmonic 1
+// (c1, s1), the same values bit for bit for every caller. e^{i(n+1)u} = e^{inu} e^{iu} is a
+// rotation by u per step: each step adds at most a few ulp and does not amplify earlier errors
+// (|e^{iu}| = 1), so the error grows linearly in n. The Chebyshev form cos((n+1)u) =
+// 2 cos u cos nu - cos((n-1)u) is cheaper but carries a rounding from step j into step n with the
+// factor sin((n-j)u)/sin(u), up to n - j, so its error grows as n^2: not used.
+template <typename Put>
+void harmonicRecurrence(double c1, double s1, int m, Put put) {
+  if (m <= 0) {
     return;
   }
-  double s1 = 0.0;
-  double c1 = 0.0;
-  math::sinCos(u_rad, s1, c1);
-  computeHarmonicsFromPhasor(c1, s1, m, h);
-}
-
-void computeHarmonicsFromPhasor(double c1, double s1, int m, Harmonics& h) {
-  h.m = clampHarmonics(m);
-  for (int n = h.m; n < kMaxHarmonics; ++n) {
-    h.cos_nu[n] = 0.0;
-    h.sin_nu[n] = 0.0;
-  }
-  if (h.m == 0) {
-    return;
-  }
-  // Angle addition: e^{i(n+1)u} = e^{inu} e^{iu}, a rotation by u per step. Each step adds at most
-  // a few ulp and does not amplify earlier errors (|e^{iu}| = 1), so the error grows linearly in
-  // n. The Chebyshev form cos((n+1)u) = 2 cos u cos nu - cos((n-1)u) is cheaper but carries a
-  // rounding from step j into step n with the factor sin((n-j)u)/sin(u), up to n - j, so its error
-  // grows as n^2: not used.
   double c = c1;
   double s = s1;
-  h.cos_nu[0] = c;
-  h.sin_nu[0] = s;
-  for (int n = 1; n < h.m; ++n) {
+  put(0, c, s);
+  for (int n = 1; n < m; ++n) {
     const double cn = c * c1 - s * s1;
     const double sn = s * c1 + c * s1;
     c = cn;
     s = sn;
-    h.cos_nu[n] = c;
-    h.sin_nu[n] = s;
+    put(n, c, s);
   }
 }
-
-namespace {
 
 // One set's three angles: per axis the sum over the harmonics n = 1..m in binary32, harmonic by
 // harmonic from +0: sum = sum + (a_n cos(n u) + b_n sin(n u)) (MDL-004), then widened (exact), a0
@@ -82,29 +62,13 @@ inline void evaluateSet(const DatumSet& set, const float* c, const float* s, int
   angles_rad[2] = (static_cast<double>(pitch.a0_arcsec) + static_cast<double>(sum_pitch)) * kRadPerArcsec;
 }
 
-}  // namespace
-
-void evaluateSets(const DatumSet* const* sets, int count, const Harmonics& h,
-                  double (*angles_rad)[kAxisCount]) {
-  if (count < 0 || count > kMaxSetsPerCycle) {
-    return;  // more than a cycle can need: nothing is evaluated
-  }
-  const int m = clampHarmonics(h.m);
-  // The harmonics rounded once to the coefficients' binary32 (MDL-004); from m on 0 (unused).
-  float c[kMaxHarmonics];
-  float s[kMaxHarmonics];
-  for (int n = 0; n < m; ++n) {
-    c[n] = static_cast<float>(h.cos_nu[n]);
-    s[n] = static_cast<float>(h.sin_nu[n]);
-  }
-  for (int n = m; n < kMaxHarmonics; ++n) {
-    c[n] = 0.0f;
-    s[n] = 0.0f;
-  }
+// Every set from the m (0..kMaxHarmonics) binary32 harmonics c, s; entries from m on are not read.
+void evaluateRounded(const DatumSet* const* sets, int count, const float* c, const float* s, int m,
+                     double (*angles_rad)[kAxisCount]) {
   for (int k = 0; k < count; ++k) {
     // The same function either way; for the flight tables' M (all eight harmonics) with a
-    // constant bound, so that the compiler can unroll the sums and keep the harmonics in
-    // registers. The operations and their order are the same.
+    // constant bound, so that the compiler may unroll the sums. The operations and their order
+    // are the same.
     if (m == kMaxHarmonics) {
       evaluateSet(*sets[k], c, s, kMaxHarmonics, angles_rad[k]);
     } else {
@@ -113,11 +77,62 @@ void evaluateSets(const DatumSet* const* sets, int count, const Harmonics& h,
   }
 }
 
+}  // namespace
+
+void computeHarmonics(double u_rad, int m, Harmonics& h) {
+  if (clampHarmonics(m) == 0) {
+    computeHarmonicsFromPhasor(1.0, 0.0, m, h);  // the model is a constant: no sinCos needed
+    return;
+  }
+  double s1 = 0.0;
+  double c1 = 0.0;
+  math::sinCos(u_rad, s1, c1);
+  computeHarmonicsFromPhasor(c1, s1, m, h);
+}
+
+void computeHarmonicsFromPhasor(double c1, double s1, int m, Harmonics& h) {
+  h.m = clampHarmonics(m);
+  for (int n = h.m; n < kMaxHarmonics; ++n) {
+    h.cos_nu[n] = 0.0;
+    h.sin_nu[n] = 0.0;
+  }
+  harmonicRecurrence(c1, s1, h.m, [&h](int n, double c, double s) {
+    h.cos_nu[n] = c;
+    h.sin_nu[n] = s;
+  });
+}
+
+void evaluateSets(const DatumSet* const* sets, int count, const Harmonics& h,
+                  double (*angles_rad)[kAxisCount]) {
+  if (count < 0 || count > kMaxSetsPerCycle) {
+    return;  // more than a cycle can need: nothing is evaluated
+  }
+  const int m = clampHarmonics(h.m);
+  // The harmonics rounded once to the coefficients' binary32 (MDL-004).
+  float c[kMaxHarmonics];
+  float s[kMaxHarmonics];
+  for (int n = 0; n < m; ++n) {
+    c[n] = static_cast<float>(h.cos_nu[n]);
+    s[n] = static_cast<float>(h.sin_nu[n]);
+  }
+  evaluateRounded(sets, count, c, s, m, angles_rad);
+}
+
+// The cycle's call: the recurrence's values rounded to binary32 as they are made (the same bits
+// as computeHarmonicsFromPhasor then evaluateSets, without the double array in between).
 void evaluateSetsFromPhasor(double c1, double s1, int m, const DatumSet* const* sets, int count,
                             double (*angles_rad)[kAxisCount]) {
-  Harmonics h;
-  computeHarmonicsFromPhasor(c1, s1, m, h);
-  evaluateSets(sets, count, h, angles_rad);
+  if (count < 0 || count > kMaxSetsPerCycle) {
+    return;
+  }
+  const int mm = clampHarmonics(m);
+  float c[kMaxHarmonics];
+  float s[kMaxHarmonics];
+  harmonicRecurrence(c1, s1, mm, [&c, &s](int n, double cn, double sn) {
+    c[n] = static_cast<float>(cn);
+    s[n] = static_cast<float>(sn);
+  });
+  evaluateRounded(sets, count, c, s, mm, angles_rad);
 }
 
 }  // namespace lfe

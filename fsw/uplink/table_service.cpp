@@ -10,7 +10,7 @@ namespace lfe {
 
 TableService::TableService()
     : buf_(),
-      standby_(),
+      loaded_(),
       state_(BufferState::Empty),
       table_id_(0),
       image_length_(0),
@@ -50,7 +50,7 @@ TableService::TableService()
       events_lost_(0) {}
 
 void TableService::clear() {
-  std::memset(standby_.loaded, 0, sizeof standby_.loaded);
+  std::memset(loaded_, 0, sizeof loaded_);
   state_ = BufferState::Empty;
   table_id_ = 0;
   image_length_ = 0;
@@ -87,7 +87,7 @@ void TableService::count(AckReason r) {
   }
 }
 
-bool TableService::begin(const TableCommand& cmd, double t_now_s, const Compensator& comp,
+bool TableService::begin(const TableCommand& cmd, double t_now_s, Compensator& comp,
                          AckReason& reason, uint8_t& detail) {
   detail = 0;
   reason = AckReason::Busy;
@@ -98,7 +98,7 @@ bool TableService::begin(const TableCommand& cmd, double t_now_s, const Compensa
   reason = AckReason::UnknownCommand;
   switch (cmd.code) {
     case TcCode::Load: reason = beginLoad(cmd); break;
-    case TcCode::Validate: reason = beginValidate(cmd); break;
+    case TcCode::Validate: reason = beginValidate(cmd, comp); break;
     case TcCode::Activate: reason = beginActivate(cmd, t_now_s, detail); break;
     case TcCode::Abort: reason = beginAbort(cmd); break;
     case TcCode::Dump: reason = beginDump(cmd, comp); break;
@@ -109,8 +109,7 @@ bool TableService::begin(const TableCommand& cmd, double t_now_s, const Compensa
   return true;
 }
 
-bool TableService::runSlice(const Compensator& comp, AckReason& reason, uint8_t& detail) {
-  (void)comp;
+bool TableService::runSlice(Compensator& comp, AckReason& reason, uint8_t& detail) {
   dump_ready_ = false;
   reason = AckReason::Accepted;
   detail = 0;
@@ -119,7 +118,7 @@ bool TableService::runSlice(const Compensator& comp, AckReason& reason, uint8_t&
     case Job::None:
       if (pending_) {  // the pending activation's verification, pass after pass (UPL-007)
         bool clean = false;
-        if (verifySlice(clean)) {
+        if (verifySlice(comp, clean)) {
           if (clean) {
             verified_ = true;
           } else {  // an upset while pending: never activated
@@ -134,8 +133,8 @@ bool TableService::runSlice(const Compensator& comp, AckReason& reason, uint8_t&
     case Job::LoadCheck:
     case Job::LoadCopy: done = sliceLoad(reason); break;
     case Job::Validate:
-    case Job::ValidateSeal: done = sliceValidate(reason, detail); break;
-    case Job::ActivateVerify: done = sliceActivate(reason); break;
+    case Job::ValidateSeal: done = sliceValidate(comp, reason, detail); break;
+    case Job::ActivateVerify: done = sliceActivate(comp, reason); break;
     case Job::DumpEncode:
     case Job::DumpSend: done = sliceDump(reason); break;
   }
@@ -153,7 +152,7 @@ bool TableService::takeDumpSegment(DumpSegment& out) {
   return true;
 }
 
-AckReason TableService::handle(const TableCommand& cmd, double t_now_s, const Compensator& comp,
+AckReason TableService::handle(const TableCommand& cmd, double t_now_s, Compensator& comp,
                                uint8_t& detail) {
   AckReason reason = AckReason::Accepted;
   if (begin(cmd, t_now_s, comp, reason, detail)) return reason;
@@ -200,7 +199,7 @@ bool TableService::sliceLoad(AckReason& reason) {
   const size_t stop = left < kSliceOctets ? end_ : pos_ + kSliceOctets;
   const uint8_t* src = load_data_;  // src[i - off]: image octet i
   const size_t off = load_offset_;
-  uint8_t* bitmap = standby_.loaded;
+  uint8_t* bitmap = loaded_;
   if (job_ == Job::LoadCheck) {
     unsigned differ = 0u;
     if (state_ != BufferState::Loading) {  // every octet is loaded: a plain comparison
@@ -253,7 +252,7 @@ bool TableService::sliceLoad(AckReason& reason) {
   pos_ = static_cast<uint16_t>(stop);
   if (pos_ < end_) return false;
   if (state_ == BufferState::Loading && bytes_loaded_ == image_length_) {
-    state_ = BufferState::Complete;  // the bitmap is no longer needed: the standby's storage
+    state_ = BufferState::Complete;
     postEvent(TableEventId::Loaded, 0, table_id_, image_length_);
   }
   reason = AckReason::Accepted;
@@ -262,18 +261,18 @@ bool TableService::sliceLoad(AckReason& reason) {
 
 // UPL-005: the table checker decides (one step per cycle, decoding into the standby); its status
 // is the detail. Then the standby is sealed by its CRC-32 (kSliceOctets per cycle).
-AckReason TableService::beginValidate(const TableCommand& cmd) {
+AckReason TableService::beginValidate(const TableCommand& cmd, Compensator& comp) {
   if (state_ == BufferState::Empty) return AckReason::BufferEmpty;
   if (cmd.table_id != table_id_) return AckReason::WrongTableId;
   if (pending_) return AckReason::Busy;
   if (state_ == BufferState::Loading) return AckReason::Incomplete;
   state_ = BufferState::Complete;  // not validated while the checks run
-  checker_.start(buf_, image_length_, &standby_.table);
+  checker_.start(buf_, image_length_, &comp.standbyTable());
   job_ = Job::Validate;
   return AckReason::Accepted;
 }
 
-bool TableService::sliceValidate(AckReason& reason, uint8_t& detail) {
+bool TableService::sliceValidate(const Compensator& comp, AckReason& reason, uint8_t& detail) {
   if (job_ == Job::Validate) {
     if (!checker_.step()) return false;
     const TableStatus st = checker_.status();
@@ -298,7 +297,7 @@ bool TableService::sliceValidate(AckReason& reason, uint8_t& detail) {
   }
   constexpr size_t kStandbyOctets = sizeof(CoefficientTable);
   const size_t n = kStandbyOctets - pos_ < kSliceOctets ? kStandbyOctets - pos_ : kSliceOctets;
-  seal_reg_ = crc32Update(seal_reg_, reinterpret_cast<const uint8_t*>(&standby_.table) + pos_, n);
+  seal_reg_ = crc32Update(seal_reg_, reinterpret_cast<const uint8_t*>(&comp.standbyTable()) + pos_, n);
   pos_ = static_cast<uint16_t>(pos_ + n);
   if (pos_ < kStandbyOctets) return false;
   standby_crc_ = crc32Final(seal_reg_);
@@ -311,7 +310,7 @@ bool TableService::sliceValidate(AckReason& reason, uint8_t& detail) {
 
 // One slice of a verification pass over the raw image, then the standby's octets: true at the
 // pass's end, clean when both CRC-32 equal those sealed at validation.
-bool TableService::verifySlice(bool& clean) {
+bool TableService::verifySlice(const Compensator& comp, bool& clean) {
   constexpr size_t kStandbyOctets = sizeof(CoefficientTable);
   const size_t length = image_length_;
   if (verify_pos_ < length) {
@@ -326,7 +325,7 @@ bool TableService::verifySlice(bool& clean) {
   }
   const size_t off = verify_pos_ - length;
   const size_t n = kStandbyOctets - off < kSliceOctets ? kStandbyOctets - off : kSliceOctets;
-  verify_reg_ = crc32Update(verify_reg_, reinterpret_cast<const uint8_t*>(&standby_.table) + off, n);
+  verify_reg_ = crc32Update(verify_reg_, reinterpret_cast<const uint8_t*>(&comp.standbyTable()) + off, n);
   verify_pos_ = static_cast<uint16_t>(verify_pos_ + n);
   if (off + n < kStandbyOctets) return false;
   clean = verify_raw_ok_ && crc32Final(verify_reg_) == standby_crc_;
@@ -354,9 +353,9 @@ AckReason TableService::beginActivate(const TableCommand& cmd, double t_now_s, u
   return AckReason::Accepted;
 }
 
-bool TableService::sliceActivate(AckReason& reason) {
+bool TableService::sliceActivate(const Compensator& comp, AckReason& reason) {
   bool clean = false;
-  if (!verifySlice(clean)) return false;
+  if (!verifySlice(comp, clean)) return false;
   if (!clean) {
     reason = AckReason::ModifiedAfterValidation;
     return true;
@@ -435,7 +434,7 @@ bool TableService::cycleBoundary(double t_s, Compensator& comp) {
   if (pending_ && verified_ && (pending_mode_ == ActivationMode::NextCycle || t_s >= pending_at_s_)) {
     pending_ = false;
     const uint16_t id = table_id_;
-    const TableStatus st = comp.installDecoded(standby_.table);  // bounded: a copy and the set plan
+    const TableStatus st = comp.activateStandby();  // bounded: an index switch and the set plan
     if (st == TableStatus::Ok) {
       const size_t length = image_length_;
       clear();

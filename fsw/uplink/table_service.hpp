@@ -9,11 +9,11 @@
 // kSliceOctets octets of CRC / comparison / copy, one axis of coefficients, or one dump segment of
 // at most kMaxDumpSegmentBytes. One telecommand at a time; it is acknowledged when it completes.
 //
-// Memory: the inactive buffer is the raw image (kMaxValidTableImageSize octets) plus, while
-// Loading, a bitmap of the octets loaded; from VALIDATE on the same storage holds the standby
-// decoded table, which the switch installs with Compensator::installDecoded at a cycle boundary
-// (cycleBoundary()): a bounded copy, so the cycle never sees a half-loaded table. No heap, no
-// exceptions, bounded loops.
+// Memory: the inactive buffer is the raw image (kMaxValidTableImageSize octets) and a bitmap of
+// the octets loaded; VALIDATE decodes into the Compensator's standby slot
+// (Compensator::standbyTable), which the switch makes active with Compensator::activateStandby
+// at a cycle boundary (cycleBoundary()): an index switch, so the cycle never sees a half-loaded
+// table. No heap, no exceptions, bounded loops.
 #pragma once
 
 #include <cstddef>
@@ -135,25 +135,25 @@ class TableService {
   // (bounded). Returns true when the TC is complete (every refusal, ABORT, STATUS): reason and
   // detail (the Reject/TableStatus detail, 0 otherwise) are its acknowledgement. Returns false when
   // its work continues in runSlice() (tcInProgress()); no other TC may begin until it completes.
-  bool begin(const TableCommand& cmd, double t_now_s, const Compensator& comp, AckReason& reason,
+  bool begin(const TableCommand& cmd, double t_now_s, Compensator& comp, AckReason& reason,
              uint8_t& detail);
   // Once per cycle, after cycleBoundary(): one bounded slice of the TC in progress, or else of the
   // pending activation's verification. Returns true when the TC in progress completed in this
   // slice: reason and detail are its acknowledgement. A DUMP slice yields a segment
   // (takeDumpSegment). Never touches the Compensator.
-  bool runSlice(const Compensator& comp, AckReason& reason, uint8_t& detail);
+  bool runSlice(Compensator& comp, AckReason& reason, uint8_t& detail);
   bool tcInProgress() const { return job_ != Job::None; }
   // The dump segment the last runSlice produced, if any (valid until the next runSlice).
   bool takeDumpSegment(DumpSegment& out);
   // A whole TC at once: begin, then runSlice until it completes (tests, fuzzing, ground models;
   // the board's runner uses begin/runSlice). Dump segments are discarded.
-  AckReason handle(const TableCommand& cmd, double t_now_s, const Compensator& comp,
+  AckReason handle(const TableCommand& cmd, double t_now_s, Compensator& comp,
                    uint8_t& detail);
   // An invalid TC packet (decoder refusal): counted as rejected.
   void countInvalidPacket() { ++tc_rejected_; }
 
   // At each cycle boundary, before Compensator::step(t_s): performs a due activation (the only
-  // place the active table changes: installDecoded of the verified standby, bounded) and the
+  // place the active table changes: activateStandby, an index switch) and the
   // expiry check. Returns true when a table was activated this call; image()/imageLength() then
   // hold its image until the next Load. Due: mode 0 once a verification pass of the image and the
   // standby has completed clean after the ACTIVATE's acknowledgement, mode 1 at the first epoch
@@ -171,11 +171,10 @@ class TableService {
   const uint8_t* image() const { return buf_; }
   size_t imageLength() const { return image_length_; }
   uint8_t* scratch() { return state_ == BufferState::Empty && !pending_ && job_ == Job::None ? buf_ : nullptr; }
-  // Fault injection (tests, ground integration benches): the octets of the inactive buffer and of
-  // the standby decoded table as memory, e.g. to model an upset after validation. Flight code
-  // never calls them.
+  // Fault injection (tests, ground integration benches): the octets of the inactive buffer as
+  // memory, e.g. to model an upset after validation (the standby decoded table is
+  // Compensator::standbyTable). Flight code never calls it.
   uint8_t* rawBufferForFaultInjection() { return buf_; }
-  CoefficientTable& standbyForFaultInjection() { return standby_.table; }
 
   void setStoreHealth(uint8_t health, uint32_t sequence) {
     store_status_ = health;
@@ -187,15 +186,15 @@ class TableService {
  private:
   enum class Job : uint8_t { None, LoadCheck, LoadCopy, Validate, ValidateSeal, ActivateVerify, DumpEncode, DumpSend };
   AckReason beginLoad(const TableCommand& cmd);
-  AckReason beginValidate(const TableCommand& cmd);
+  AckReason beginValidate(const TableCommand& cmd, Compensator& comp);
   AckReason beginActivate(const TableCommand& cmd, double t_now_s, uint8_t& detail);
   AckReason beginAbort(const TableCommand& cmd);
   AckReason beginDump(const TableCommand& cmd, const Compensator& comp);
   bool sliceLoad(AckReason& reason);
-  bool sliceValidate(AckReason& reason, uint8_t& detail);
-  bool sliceActivate(AckReason& reason);
+  bool sliceValidate(const Compensator& comp, AckReason& reason, uint8_t& detail);
+  bool sliceActivate(const Compensator& comp, AckReason& reason);
   bool sliceDump(AckReason& reason);
-  bool verifySlice(bool& clean);  // one slice of a verification pass; true at its end
+  bool verifySlice(const Compensator& comp, bool& clean);  // one slice of a verification pass; true at its end
   void resetVerification() {
     verify_pos_ = 0;
     verify_reg_ = kCrc32Init;
@@ -205,10 +204,7 @@ class TableService {
   void clear();
 
   uint8_t buf_[kMaxValidTableImageSize];
-  union Standby {  // Loading: the bitmap; from VALIDATE on: the decoded table
-    uint8_t loaded[(kMaxValidTableImageSize + 7) / 8];  // bit i: octet i received
-    CoefficientTable table;
-  } standby_;
+  uint8_t loaded_[(kMaxValidTableImageSize + 7) / 8];  // Loading: bit i set when octet i is received
   TableChecker checker_;   // VALIDATE
   TableEncoder encoder_;   // DUMP of the active table
   BufferState state_;
@@ -216,7 +212,7 @@ class TableService {
   uint16_t image_length_;
   uint16_t bytes_loaded_;
   uint32_t validated_crc_;  // CRC-32 of the image when it was validated
-  uint32_t standby_crc_;    // CRC-32 of the standby decoded table's octets, sealed at validation
+  uint32_t standby_crc_;    // CRC-32 of the Compensator's standby slot, sealed at validation
   uint8_t last_table_status_;
   bool pending_;
   bool verified_;           // a clean verification pass since the ACTIVATE was acknowledged

@@ -168,7 +168,7 @@ TEST(TableServiceSlices, SlicedValidationEqualsValidateTable) {
   // The standby is what decodeTable gives, octet for octet.
   CoefficientTable decoded;
   CHECK(decodeTable(img.data(), img.size(), decoded) == TableStatus::Ok);
-  CHECK(std::memcmp(&decoded, &svc.standbyForFaultInjection(), sizeof decoded) == 0);
+  CHECK(std::memcmp(&decoded, &comp.standbyTable(), sizeof decoded) == 0);
 }
 
 // UPL-007: an upset of the standby decoded table (what the switch installs) is found like one of
@@ -177,7 +177,7 @@ TEST(TableServiceSlices, StandbyUpsetsDetected) {
   const std::vector<uint8_t> img = makeImage(9);
   loadLargest(9, img);
   CHECK(svc.handle(simpleCmd(TcCode::Validate, 9), kT, comp, detail) == AckReason::Accepted);
-  CoefficientTable& standby = svc.standbyForFaultInjection();
+  CoefficientTable& standby = comp.standbyTable();
   uint8_t* bytes = reinterpret_cast<uint8_t*>(&standby);
   bytes[1000] ^= 0x04u;
   CHECK(svc.handle(simpleCmd(TcCode::Activate, 9), kT, comp, detail) == AckReason::ModifiedAfterValidation);
