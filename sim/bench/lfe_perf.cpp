@@ -23,6 +23,7 @@
 //   lfe-perf spin N    kEmptyIntervals empty intervals, then lfe_perf_spin(N) in one interval (the
 //                      exactness check: the difference of two N against qemu -d exec).
 // Exit status 0 when every scenario did what it should (see the result lines), 1 otherwise.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -65,6 +66,8 @@ struct PreparedCycle {
 // Static: the M7 board's RAM holds these without the heap (about 480 KiB at 2,000 cycles).
 PreparedCycle g_in[kMaxCycles];
 lfe::WireQuat g_nominal_out[kMaxCycles];
+double g_nominal_iba[kMaxCycles][lfe::kPairCount];  // the compensator's inter-boresight deviations
+bool g_nominal_out_of_coverage[kMaxCycles];
 bool g_nominal_ok[kMaxCycles];
 
 lfe::WireQuat toWire(const lfe::Quat& q) { return lfe::WireQuat{q.w(), q.x(), q.y(), q.z()}; }
@@ -297,6 +300,8 @@ bool runNominal(int n) {
     lfe_perf_end();
     checksum = mix(checksum, out.q_j2000_from_cam);
     g_nominal_out[i] = out.q_j2000_from_cam;
+    for (int p = 0; p < lfe::kPairCount; ++p) g_nominal_iba[i][p] = out.iba_deviation_rad[p];
+    g_nominal_out_of_coverage[i] = (out.flags & lfe::out_flags::kExternalOutOfCoverage) != 0u;
     g_nominal_ok[i] = (out.flags & kWant) == kWant && out.mode == lfe::Mode::ABC;
     bad += i > 0 && !g_nominal_ok[i];  // cycle 0 has no earlier sample
   }
@@ -369,6 +374,10 @@ bool runStress(int n) {
 // 1e-9 rad (0.2 mas, 1/50 of CMP-008's 0.01") is the design's own worst case with some margin;
 // measured: 1.0e-11 rad on x86-64 (make target-perf prints it per target).
 constexpr double kAgreementBoundRad = 1e-9;
+// The inter-boresight deviations: the compensator's angle-difference formula against the
+// difference of two atan2 angles near the nominal inter-boresight angle (~1 rad: a few 1e-16
+// each), from the same boresights up to nlerp against slerp (1e-13 rad).
+constexpr double kIbaAgreementBoundRad = 1e-12;
 
 bool runBaseline(int n, bool shared_harmonics) {
   static lfe::bench::ReferenceCycle refs[2];
@@ -376,21 +385,26 @@ bool runBaseline(int n, bool shared_harmonics) {
   const Setup& g = g_setup;
   ref.configure(g.s.mission.compensator, shared_harmonics);
   ref.setTable(g.table);
-  double max_angle = 0.0;
-  int max_at = -1, compared = 0;
+  double max_angle = 0.0, max_iba = 0.0;
+  int max_at = -1, compared = 0, flags_differ = 0;
   uint64_t checksum = 0;
   for (int i = 0; i < n; ++i) {
     const PreparedCycle& c = g_in[i];
-    Eigen::Quaterniond q;
+    lfe::bench::ReferenceCycle::Output r;
     lfe_perf_begin();
     ref.ingestStar(c.star[0]);
     ref.ingestStar(c.star[1]);
     ref.ingestStar(c.star[2]);
     if (c.has_gps) ref.ingestGps(c.gps);
-    const bool ok = ref.step(c.star[0].t_s - g.half_period, q);
+    const bool ok = ref.step(c.star[0].t_s - g.half_period, r);
     lfe_perf_end();
     if (!ok || !g_nominal_ok[i]) continue;
+    const Eigen::Quaterniond& q = r.q_j2000_from_cam;
     checksum = mix(checksum, toWire(q));
+    for (int p = 0; p < lfe::kPairCount; ++p) {
+      max_iba = std::max(max_iba, std::fabs(r.iba_deviation_rad[p] - g_nominal_iba[i][p]));
+    }
+    flags_differ += r.ext_out_of_coverage != g_nominal_out_of_coverage[i] ? 1 : 0;
     const lfe::WireQuat& w = g_nominal_out[i];
     const Eigen::Quaterniond d = Eigen::Quaterniond(w.w, w.x, w.y, w.z).conjugate() * q;
     const double angle = 2.0 * std::atan2(d.vec().norm(), std::fabs(d.w()));
@@ -400,10 +414,13 @@ bool runBaseline(int n, bool shared_harmonics) {
     }
     ++compared;
   }
-  const bool ok = compared >= n - 1 && max_angle < kAgreementBoundRad;
+  const bool ok = compared >= n - 1 && max_angle < kAgreementBoundRad && max_iba < kIbaAgreementBoundRad &&
+                  flags_differ == 0;
   std::printf("%s: cycles=%d compared=%d checksum=%016llx"
-              " max_angle_to_compensator_rad=%.3e at_cycle=%d bound_rad=%.1e %s\n",
-              shared_harmonics ? "baseline_shared" : "baseline", n, compared, static_cast<unsigned long long>(checksum), max_angle, max_at, kAgreementBoundRad, ok ? "agree" : "DISAGREE");
+              " max_angle_to_compensator_rad=%.3e at_cycle=%d bound_rad=%.1e"
+              " max_iba_difference_rad=%.3e bound_rad=%.1e coverage_flags_differ=%d %s\n",
+              shared_harmonics ? "baseline_shared" : "baseline", n, compared, static_cast<unsigned long long>(checksum), max_angle, max_at, kAgreementBoundRad,
+              max_iba, kIbaAgreementBoundRad, flags_differ, ok ? "agree" : "DISAGREE");
   return ok;
 }
 

@@ -15,6 +15,11 @@ constexpr int kSecond[kPairCount] = {1, 2, 2};
 
 Eigen::Quaterniond toEigen(const WireQuat& q) { return Eigen::Quaterniond(q.w, q.x, q.y, q.z); }
 
+// The angle between two unit vectors [rad], by atan2 (accurate at any angle).
+double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
 // R = Rz(yaw) Rx(roll) Ry(pitch) (docs/icd/README.md).
 Eigen::Quaterniond datumRotation(const Eigen::Vector3d& ypr_rad) {
   return Eigen::AngleAxisd(ypr_rad[0], Eigen::Vector3d::UnitZ()) *
@@ -30,6 +35,10 @@ void ReferenceCycle::configure(const CompensatorConfig& config, bool shared_harm
     body_boresight_[h] = toEigen(config.q_body_from_sensor[h]).normalized() * Eigen::Vector3d::UnitZ();
     count_[h] = 0;
   }
+  for (int p = 0; p < kPairCount; ++p) {
+    nominal_iba_rad_[p] = angleBetween(body_boresight_[kFirst[p]], body_boresight_[kSecond[p]]);
+  }
+  iba_alarm_rad_ = config.iba_alarm_rad;
   have_gps_ = false;
 }
 
@@ -88,7 +97,7 @@ Eigen::Vector3d ReferenceCycle::datumAngles(int set, double u_rad, const double*
   return ypr;
 }
 
-bool ReferenceCycle::step(double t_s, Eigen::Quaterniond& q_j2000_from_cam) {
+bool ReferenceCycle::step(double t_s, Output& out) {
   // 1. Every head interpolated at the epoch (slerp between the bracketing samples).
   Eigen::Vector3d bore[kHeadCount];
   for (int h = 0; h < kHeadCount; ++h) {
@@ -103,6 +112,13 @@ bool ReferenceCycle::step(double t_s, Eigen::Quaterniond& q_j2000_from_cam) {
     bore[h] = q * Eigen::Vector3d::UnitZ();
   }
   if (!have_gps_) return false;
+
+  // The inter-boresight monitor.
+  out.iba_alarm = false;
+  for (int p = 0; p < kPairCount; ++p) {
+    out.iba_deviation_rad[p] = angleBetween(bore[kFirst[p]], bore[kSecond[p]]) - nominal_iba_rad_[p];
+    if (std::fabs(out.iba_deviation_rad[p]) > iba_alarm_rad_) out.iba_alarm = true;
+  }
 
   // 2. Phase (and, shared, the harmonics: libm for every one).
   const double u = gps_u_rad_ + gps_rate_rad_s_ * (t_s - gps_t_s_);
@@ -140,12 +156,16 @@ bool ReferenceCycle::step(double t_s, Eigen::Quaterniond& q_j2000_from_cam) {
     q_ref = q_ref * datumRotation(datumAngles(abc, u, cos_nu, sin_nu)).conjugate();
   }
   Eigen::Quaterniond q_cam = q_ref;
+  out.ext_out_of_coverage = false;
   if ((table_.set_mask & (1u << ext)) != 0u) {
     q_cam = q_ref * datumRotation(datumAngles(ext, u, cos_nu, sin_nu)).conjugate();
+    double since_start = std::fmod(u - static_cast<double>(table_.ext_cover_start_rad), 2.0 * kPi);
+    if (since_start < 0.0) since_start += 2.0 * kPi;
+    out.ext_out_of_coverage = !(since_start < static_cast<double>(table_.ext_cover_length_rad));
   }
   q_cam.normalize();
   if (q_cam.w() < 0.0) q_cam.coeffs() = -q_cam.coeffs();
-  q_j2000_from_cam = q_cam;
+  out.q_j2000_from_cam = q_cam;
   return true;
 }
 

@@ -6,7 +6,10 @@
 // as the textbook sum per axis with std::cos / std::sin of every harmonic (libm: per harmonic, axis
 // and set; with shared_harmonics the harmonics are computed once per cycle for all sets instead), the datum corrections as Eigen AngleAxis
 // rotations R = Rz(yaw) Rx(roll) Ry(pitch) applied as q_target = q_source * conj(R), the pair
-// attitudes averaged (sign-aligned mean, normalised), the GPS phase with std::atan2.
+// attitudes averaged (sign-aligned mean, normalised), the GPS phase with std::atan2. It does the
+// checks the compensator's cycle does on its outputs, the textbook way: the inter-boresight
+// monitor (each pair's angle by std::atan2 minus the nominal one, against the alarm limit) and the
+// external model's coverage (std::fmod of the phase).
 // Host/bench code: heap-free, but libm is used freely. Three-head mode only (the nominal scenario).
 #pragma once
 
@@ -24,9 +27,15 @@ class ReferenceCycle {
 
   void ingestStar(const StarSample& s);
   void ingestGps(const GpsFix& fix);
-  // The camera attitude at epoch t_s (w >= 0). False when a head cannot be interpolated or the
-  // table has no phase (the reference has no degraded modes).
-  bool step(double t_s, Eigen::Quaterniond& q_j2000_from_cam);
+  struct Output {
+    Eigen::Quaterniond q_j2000_from_cam;  // w >= 0
+    double iba_deviation_rad[kPairCount];  // inter-boresight angle minus nominal, per pair
+    bool iba_alarm;                        // some |deviation| above the configured limit
+    bool ext_out_of_coverage;              // the phase outside the external model's coverage
+  };
+  // The cycle at epoch t_s. False when a head cannot be interpolated or the table has no phase
+  // (the reference has no degraded modes).
+  bool step(double t_s, Output& out);
 
  private:
   static constexpr int kHistory = 8;
@@ -38,6 +47,8 @@ class ReferenceCycle {
   Eigen::Vector3d datumAngles(int set, double u_rad, const double* cos_nu, const double* sin_nu) const;  // [rad]
 
   Eigen::Vector3d body_boresight_[kHeadCount];
+  double nominal_iba_rad_[kPairCount] = {0.0, 0.0, 0.0};
+  double iba_alarm_rad_ = 0.0;
   CoefficientTable table_{};
   Sample history_[kHeadCount][kHistory];
   int count_[kHeadCount] = {0, 0, 0};

@@ -299,6 +299,7 @@ def main():
                 log("   " + line)
         sc = {name: stats(parts[name]) for name in SCENARIOS}
         base = re.search(r"max_angle_to_compensator_rad=(\S+)", r.stdout)
+        iba = re.search(r"max_iba_difference_rad=(\S+)", r.stdout)
         ipc_mean = sc["nominal"]["mean"]
         entry = {
             "instructions_per_cycle_mean": ipc_mean,
@@ -313,6 +314,7 @@ def main():
             "scenarios": sc,
             "empty_interval_raw": k,
             "baseline_max_angle_to_compensator_rad": float(base.group(1)) if base else None,
+            "baseline_max_iba_difference_rad": float(iba.group(1)) if iba else None,
             "exactness": ex,
             "ppc_mffs_rewritten": patched,
             "plugin_summary": summary,
