@@ -307,9 +307,9 @@ bool Compensator::alignHead(int head, double t_s, Quat& q_out, bool& extrapolate
 }
 
 bool Compensator::phaseAt(double t_s, double& u_rad, uint16_t& flags) const {
-  const CoefficientTable& table = tables_[active_];
-  if (has_table_ && table.phase_source == PhaseSource::Time) {
-    u_rad = timePhase(t_s, table.t0_gps_s, table.omega0_rad_s);
+  const CoefficientTable& installed = tables_[active_];
+  if (has_table_ && installed.phase_source == PhaseSource::Time) {
+    u_rad = timePhase(t_s, installed.t0_gps_s, installed.omega0_rad_s);
     return true;
   }
   const double age = t_s - gps_t_s_;
@@ -439,15 +439,15 @@ void Compensator::step(double t_s, CycleOutput& out) {
   // 4. Table and phase. The table applies when installed, inside its window and with a phase.
   double u_rad = 0.0;
   const bool phase_ok = phaseAt(t_s, u_rad, flags);
-  const CoefficientTable& table = tables_[active_];
+  const CoefficientTable& installed = tables_[active_];
   const CoefficientTable* active = nullptr;  // the table applied this cycle, if any
   if (!has_table_) {
     flags |= out_flags::kNoTable;
-  } else if (t_s < static_cast<double>(table.valid_from_gps_s) ||
-             !(t_s < static_cast<double>(table.valid_until_gps_s))) {
+  } else if (t_s < static_cast<double>(installed.valid_from_gps_s) ||
+             !(t_s < static_cast<double>(installed.valid_until_gps_s))) {
     flags |= out_flags::kTableOutOfWindow;
   } else if (phase_ok) {
-    active = &table;
+    active = &installed;
   }
 
   // 5. The sets this cycle needs, evaluated in one call over one set of harmonics: the plan made
@@ -537,7 +537,7 @@ void Compensator::step(double t_s, CycleOutput& out) {
       q_j2000_from_cam = math::applyDatumCorrection(q_j2000_from_ref, angles_rad[ext_idx]);
       copy3(angles_rad[ext_idx], external_rad);
       flags |= out_flags::kExternalCorrected;
-      if (!(wrapTwoPi(u_rad - table.ext_cover_start_rad) < table.ext_cover_length_rad)) {
+      if (!(wrapTwoPi(u_rad - installed.ext_cover_start_rad) < installed.ext_cover_length_rad)) {
         flags |= out_flags::kExternalOutOfCoverage;
       }
     }
@@ -572,13 +572,13 @@ void Compensator::step(double t_s, CycleOutput& out) {
 
 // The switch: header checks, the index, the set plan (installTable's last step too).
 TableStatus Compensator::activateStandby() {
-  const CoefficientTable& table = standbyTable();
-  if (table.harmonics > kMaxHarmonics) return TableStatus::BadHarmonicCount;
-  if (static_cast<uint8_t>(table.reference) > static_cast<uint8_t>(Pair::BC)) return TableStatus::BadReference;
-  if (static_cast<uint8_t>(table.phase_source) > static_cast<uint8_t>(PhaseSource::ArgumentOfLatitude)) {
+  const CoefficientTable& next = standbyTable();
+  if (next.harmonics > kMaxHarmonics) return TableStatus::BadHarmonicCount;
+  if (static_cast<uint8_t>(next.reference) > static_cast<uint8_t>(Pair::BC)) return TableStatus::BadReference;
+  if (static_cast<uint8_t>(next.phase_source) > static_cast<uint8_t>(PhaseSource::ArgumentOfLatitude)) {
     return TableStatus::BadPhaseSource;
   }
-  if ((table.set_mask & setBit(setOf(table.reference))) != 0u) return TableStatus::BadSetMask;
+  if ((next.set_mask & setBit(setOf(next.reference))) != 0u) return TableStatus::BadSetMask;
   active_ ^= 1u;
   has_table_ = true;
   planSets(tables_[active_], 7u, 7u, abc_plan_);
