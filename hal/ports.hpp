@@ -8,13 +8,11 @@
 
 namespace lfe::hal {
 
-enum class PortStatus : uint8_t {
-  Ok = 0,     // one packet delivered into the caller's buffer
-  Empty = 1,  // nothing (more) has arrived
-  Error = 2   // the driver failed (counted; the cycle goes on)
-};
-
-enum class SendStatus : uint8_t { SendOk = 0, Retry = 1, Error = 2 };
+// The result of every port call. receive: Ok (one packet delivered into the caller's buffer),
+// Empty (nothing (more) has arrived) or Error. send: Ok, Retry (the link is busy: not sent, the
+// caller may try again) or Error. NvStorePort read / write: Ok or Error. Error: the driver failed
+// (counted; the cycle goes on).
+enum class PortStatus : uint8_t { Ok = 0, Empty = 1, Error = 2, Retry = 3 };
 
 // One star-tracker bus (all three heads; the APID tells the head). Delivers whole packets as
 // received, undecoded: checking is the codec's job, so every packet is counted in one place.
@@ -38,7 +36,7 @@ class GpsPort {
 // Telemetry out (corrected attitude, diagnostics).
 class TelemetrySink {
  public:
-  virtual SendStatus send(const uint8_t* packet, size_t length) = 0;
+  virtual PortStatus send(const uint8_t* packet, size_t length) = 0;
 
  protected:
   ~TelemetrySink() = default;
@@ -54,8 +52,6 @@ class TelecommandPort {
   ~TelecommandPort() = default;
 };
 
-enum class StoreStatus : uint8_t { Ok = 0, Error = 1 };
-
 // A small non-volatile store of kSlotCount independent slots of slotBytes() octets each (EEPROM,
 // MRAM or a flash sector pair on the board; a file on the host). Reads and writes of a range of
 // one slot; a write interrupted by a reset may leave that slot's range partly written, never the
@@ -64,8 +60,8 @@ class NvStorePort {
  public:
   static constexpr uint8_t kSlotCount = 2;
   virtual size_t slotBytes() const = 0;
-  virtual StoreStatus read(uint8_t slot, size_t offset, uint8_t* buf, size_t length) = 0;
-  virtual StoreStatus write(uint8_t slot, size_t offset, const uint8_t* data, size_t length) = 0;
+  virtual PortStatus read(uint8_t slot, size_t offset, uint8_t* buf, size_t length) = 0;
+  virtual PortStatus write(uint8_t slot, size_t offset, const uint8_t* data, size_t length) = 0;
 
  protected:
   ~NvStorePort() = default;

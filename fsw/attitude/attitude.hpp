@@ -138,11 +138,6 @@ Quat alignedSum(const Quat* q, int n);
 
 // Average of n unit quaternions that represent nearly the same rotation (sign-aligned sum,
 // normalised): the fusion of corrected pair attitudes. Second-order accurate in their spread.
-inline Quat fuseAttitudes(const Quat* q, int n) {
-  const Quat s = alignedSum(q, n);
-  const double w = s.w(), x = s.x(), y = s.y(), z = s.z();
-  const double inv = 1.0 / std::sqrt(w * w + x * x + y * y + z * z);
-  return Quat(w * inv, x * inv, y * inv, z * inv);
-}
+inline Quat fuseAttitudes(const Quat* q, int n) { return math::normalised(alignedSum(q, n)); }
 
 }  // namespace lfe

@@ -19,7 +19,7 @@ inline bool bit(unsigned mask, int i) { return ((mask >> i) & 1u) != 0u; }
 // Linear interpolation (and, for alpha > 1, extrapolation) between unit quaternions, sign-aligned,
 // NOT normalised: normalised, it is nlerp, which over one sample interval (~1e-4 rad) equals slerp
 // to ~1e-13 rad. Its norm is 1 - O(angle^2): the boresight takes it as it is (boresightOfScaled
-// divides by |q|^2), and the single-head path normalises it (normalise below).
+// divides by |q|^2), and the single-head path normalises it (math::normalised).
 Quat lerp(const WireQuat& q0, const WireQuat& q1, double alpha) {
   const double dot = q0.w * q1.w + q0.x * q1.x + q0.y * q1.y + q0.z * q1.z;
   const double a0 = 1.0 - alpha;
@@ -27,17 +27,6 @@ Quat lerp(const WireQuat& q0, const WireQuat& q1, double alpha) {
   return Quat(a0 * q0.w + a1 * q1.w, a0 * q0.x + a1 * q1.x, a0 * q0.y + a1 * q1.y,
               a0 * q0.z + a1 * q1.z);
 }
-
-// q / |q| by one square root and one division.
-inline Quat normalise(const Quat& q) {
-  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
-  const double inv = 1.0 / std::sqrt(w * w + x * x + y * y + z * z);
-  return Quat(w * inv, x * inv, y * inv, z * inv);
-}
-
-// The datum set a mode or pair needs.
-SetId pairSet(int pair) { return static_cast<SetId>(pair); }        // AB, AC, BC = 0, 1, 2
-SetId headSet(int head) { return static_cast<SetId>(3 + head); }     // A, B, C = 3, 4, 5
 
 int pairOf(unsigned mask) {
   switch (mask) {
@@ -357,7 +346,7 @@ void Compensator::planSets(const CoefficientTable& table, unsigned used, unsigne
   if (used_heads == 3) {
     for (int p = 0; p < kPairCount; ++p) {
       if (bit(pair_mask, p) && p != ref) {
-        plan.pair_idx[p] = add(pairSet(p));
+        plan.pair_idx[p] = add(setOf(static_cast<Pair>(p)));
         plan.calibrated = plan.calibrated && plan.pair_idx[p] >= 0;
       }
     }
@@ -365,11 +354,11 @@ void Compensator::planSets(const CoefficientTable& table, unsigned used, unsigne
   } else if (used_heads == 2) {
     const int p = pairOf(used);
     if (p != ref) {
-      plan.mode_idx = add(pairSet(p));
+      plan.mode_idx = add(setOf(static_cast<Pair>(p)));
       plan.calibrated = plan.mode_idx >= 0;
     }
   } else if (used_heads == 1) {
-    plan.mode_idx = add(headSet(headOf(used)));
+    plan.mode_idx = add(setOf(static_cast<Head>(headOf(used))));
     plan.calibrated = plan.mode_idx >= 0;
   }
   plan.ext_idx = add(SetId::Ext);
@@ -516,7 +505,7 @@ void Compensator::step(double t_s, CycleOutput& out) {
     const int h = headOf(used);
     // The installation normalised as configure() checked it (the same expression, the same bits).
     const Quat q_body_from_sensor = math::toEigen(config_.q_body_from_sensor[h]).normalized();
-    q_j2000_from_ref = singleHeadAttitude(normalise(q_sensor[h]), q_body_from_sensor);
+    q_j2000_from_ref = singleHeadAttitude(math::normalised(q_sensor[h]), q_body_from_sensor);
   }
   if (mode_idx >= 0) {
     const double* a = angles_rad[mode_idx];

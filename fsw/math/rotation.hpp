@@ -22,6 +22,13 @@ namespace lfe::math {
 inline Quat toEigen(const WireQuat& q) { return Quat(q.w, q.x, q.y, q.z); }
 inline WireQuat toWire(const Quat& q) { return WireQuat{q.w(), q.x(), q.y(), q.z()}; }
 
+// q / |q| by one square root and one division (the one normalisation of the cycle's quaternions).
+inline Quat normalised(const Quat& q) {
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  const double inv = 1.0 / std::sqrt(w * w + x * x + y * y + z * z);
+  return Quat(w * inv, x * inv, y * inv, z * inv);
+}
+
 // Datum angles whose magnitudes sum to at most this [rad] take the short half-angle series
 // (ROT-008): the models' corrections are tens of arcseconds (the paper's largest, 40" = 1.9e-4
 // rad), so a flight table's three angles lie well inside it; larger angles take sinCosSmall.

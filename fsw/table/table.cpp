@@ -12,6 +12,7 @@
 #include <cstring>
 #include <limits>
 
+#include "math/trig.hpp"
 #include "table/crc32.hpp"
 
 #include "common/portability.hpp"
@@ -50,9 +51,6 @@ constexpr size_t kOffCoverStart = 48;    // f64
 constexpr size_t kOffCoverLength = 56;   // f64
 static_assert(kOffCoverLength + 8u == kTableHeaderSize, "header layout");
 static_assert(kOffReserved + kReservedSize == kOffT0, "header layout");
-
-// The double nearest 2 pi (0x401921FB54442D18), written as a literal: no libm on board.
-constexpr double kTwoPi = 6.283185307179586;
 
 constexpr uint64_t kExponentMask = 0x7FF0000000000000ULL;
 constexpr uint32_t kExponentMask32 = 0x7F800000u;
@@ -327,8 +325,8 @@ bool TableChecker::step() {
         deferred_ = TableStatus::BadPhaseParameters;
       }
       if (deferred_ == TableStatus::Ok &&
-          (!(cover_start >= 0.0) || !(cover_start < kTwoPi) || !(cover_length > 0.0) ||
-           !(cover_length <= kTwoPi))) {
+          (!(cover_start >= 0.0) || !(cover_start < math::kTwoPi) || !(cover_length > 0.0) ||
+           !(cover_length <= math::kTwoPi))) {
         deferred_ = TableStatus::BadCoverage;  // start in [0, 2 pi), length in (0, 2 pi]
       }
       if (out_ != nullptr) decodeHeader(image, *out_);

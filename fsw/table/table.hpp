@@ -96,8 +96,10 @@ constexpr double kMaxOmega0RadS = 0.01;        // Time phase: omega0 in (0, kMax
 
 // Bit of a set in CoefficientTable::set_mask.
 constexpr uint8_t setBit(SetId s) { return static_cast<uint8_t>(1u << static_cast<unsigned>(s)); }
-// The mode set of a pair (the reference pair's set is the identity and never present).
+// The mode set of a pair (the reference pair's set is the identity and never present), and of a
+// single head.
 constexpr SetId setOf(Pair p) { return static_cast<SetId>(static_cast<uint8_t>(p)); }
+constexpr SetId setOf(Head h) { return static_cast<SetId>(static_cast<uint8_t>(SetId::A) + static_cast<uint8_t>(h)); }
 // Number of present sets in a mask (popcount).
 constexpr int setCount(uint8_t mask) {
   int n = 0;

@@ -24,7 +24,7 @@ TableService::TableService()
       pending_at_s_(0.0),
       expired_reported_id_(0),
       expired_reported_(false),
-      store_status_(0),
+      store_status_(StoreHealth::Ok),
       store_sequence_(0),
       tc_accepted_(0),
       tc_rejected_(0),

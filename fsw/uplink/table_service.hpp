@@ -89,6 +89,16 @@ struct TableCommand {
   uint16_t dump_segment_bytes;  // Dump: octets per dump TM segment
 };
 
+// Health of the table store behind the service (hal/store keeps two copies of the active image in
+// non-volatile memory; the status report carries it). Values as in docs/icd/telecommands.md.
+enum class StoreHealth : uint8_t {
+  Ok = 0,           // restored from the newest copy, the other copy valid or empty
+  OneCopyBad = 1,   // one copy corrupt: restored from the other
+  NoValidCopy = 2,  // no copy valid (at least one corrupt): no correction
+  Empty = 3,        // never written: no correction
+  WriteFailed = 4   // the last save failed (the previous copy remains)
+};
+
 struct TableServiceStatus {
   uint16_t active_table_id;   // 0: none
   bool has_active;
@@ -100,7 +110,7 @@ struct TableServiceStatus {
   bool activation_pending;
   ActivationMode pending_mode;
   double pending_at_gps_s;
-  uint8_t store_status;       // StoreHealth (hal/store)
+  StoreHealth store_status;
   uint32_t store_sequence;
   uint16_t tc_accepted;
   uint16_t tc_rejected;
@@ -176,7 +186,7 @@ class TableService {
   // Compensator::standbyTable). Flight code never calls it.
   uint8_t* rawBufferForFaultInjection() { return buf_; }
 
-  void setStoreHealth(uint8_t health, uint32_t sequence) {
+  void setStoreHealth(StoreHealth health, uint32_t sequence) {
     store_status_ = health;
     store_sequence_ = sequence;
   }
@@ -220,7 +230,7 @@ class TableService {
   double pending_at_s_;
   uint16_t expired_reported_id_;
   bool expired_reported_;
-  uint8_t store_status_;
+  StoreHealth store_status_;
   uint32_t store_sequence_;
   uint16_t tc_accepted_;
   uint16_t tc_rejected_;

@@ -183,7 +183,7 @@ size_t encodeStatusTm(const StatusTm& in, uint8_t* buf, size_t cap) {
   putU16(buf + 19, s.inactive_image_length);
   putU16(buf + 21, s.inactive_bytes_loaded);
   if (!putCuc(buf + 23, s.pending_at_gps_s)) return 0;
-  putU8(buf + 30, s.store_status);
+  putU8(buf + 30, static_cast<uint8_t>(s.store_status));
   putU8(buf + 31, s.last_table_status);
   putU32(buf + 32, s.store_sequence);
   putU16(buf + 36, s.tc_accepted);
@@ -208,7 +208,7 @@ Reject decodeStatusTm(const uint8_t* buf, size_t len, StatusTm& out) {
   s.inactive_image_length = getU16(buf + 19);
   s.inactive_bytes_loaded = getU16(buf + 21);
   s.pending_at_gps_s = getCuc(buf + 23);
-  s.store_status = getU8(buf + 30);
+  s.store_status = static_cast<StoreHealth>(getU8(buf + 30));
   s.last_table_status = getU8(buf + 31);
   s.store_sequence = getU32(buf + 32);
   s.tc_accepted = getU16(buf + 36);

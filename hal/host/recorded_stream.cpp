@@ -247,13 +247,13 @@ bool FileTelemetrySink::open(const std::string& path, std::string& error) {
   return true;
 }
 
-SendStatus FileTelemetrySink::send(const uint8_t* packet, size_t length) {
+PortStatus FileTelemetrySink::send(const uint8_t* packet, size_t length) {
   ++packets_;
   if (!open_) {
-    return SendStatus::SendOk;  // no file requested: TM is discarded
+    return PortStatus::Ok;  // no file requested: TM is discarded
   }
   file_.write(reinterpret_cast<const char*>(packet), static_cast<std::streamsize>(length));
-  return file_ ? SendStatus::SendOk : SendStatus::Error;
+  return file_ ? PortStatus::Ok : PortStatus::Error;
 }
 
 }  // namespace lfe::hal::host

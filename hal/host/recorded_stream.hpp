@@ -146,7 +146,7 @@ class StreamGpsPort final : public GpsPort {
 class FileTelemetrySink final : public TelemetrySink {
  public:
   bool open(const std::string& path, std::string& error);
-  SendStatus send(const uint8_t* packet, size_t length) override;
+  PortStatus send(const uint8_t* packet, size_t length) override;
   uint64_t packets() const { return packets_; }
 
  private:
@@ -158,9 +158,9 @@ class FileTelemetrySink final : public TelemetrySink {
 // TM kept in memory (tests).
 class MemoryTelemetrySink final : public TelemetrySink {
  public:
-  SendStatus send(const uint8_t* packet, size_t length) override {
+  PortStatus send(const uint8_t* packet, size_t length) override {
     packets.emplace_back(packet, packet + length);
-    return SendStatus::SendOk;
+    return PortStatus::Ok;
   }
   std::vector<std::vector<uint8_t>> packets;
 };

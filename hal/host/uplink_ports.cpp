@@ -31,33 +31,33 @@ bool FileNvStore::open(const std::string& path, std::string& error) {
   return true;
 }
 
-StoreStatus FileNvStore::read(uint8_t slot, size_t offset, uint8_t* buf, size_t length) {
-  if (!inSlot(slot, offset, length)) return StoreStatus::Error;
+PortStatus FileNvStore::read(uint8_t slot, size_t offset, uint8_t* buf, size_t length) {
+  if (!inSlot(slot, offset, length)) return PortStatus::Error;
   std::ifstream f(path_, std::ios::binary);
   f.seekg(static_cast<std::streamoff>(slot * kStoreSlotBytes + offset));
   f.read(reinterpret_cast<char*>(buf), static_cast<std::streamsize>(length));
-  return f ? StoreStatus::Ok : StoreStatus::Error;
+  return f ? PortStatus::Ok : PortStatus::Error;
 }
 
-StoreStatus FileNvStore::write(uint8_t slot, size_t offset, const uint8_t* data, size_t length) {
-  if (!inSlot(slot, offset, length)) return StoreStatus::Error;
+PortStatus FileNvStore::write(uint8_t slot, size_t offset, const uint8_t* data, size_t length) {
+  if (!inSlot(slot, offset, length)) return PortStatus::Error;
   std::fstream f(path_, std::ios::binary | std::ios::in | std::ios::out);
   f.seekp(static_cast<std::streamoff>(slot * kStoreSlotBytes + offset));
   f.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(length));
   f.flush();
-  return f ? StoreStatus::Ok : StoreStatus::Error;
+  return f ? PortStatus::Ok : PortStatus::Error;
 }
 
-StoreStatus MemoryNvStore::read(uint8_t slot, size_t offset, uint8_t* buf, size_t length) {
-  if (!inSlot(slot, offset, length)) return StoreStatus::Error;
+PortStatus MemoryNvStore::read(uint8_t slot, size_t offset, uint8_t* buf, size_t length) {
+  if (!inSlot(slot, offset, length)) return PortStatus::Error;
   std::memcpy(buf, bytes.data() + slot * kStoreSlotBytes + offset, length);
-  return StoreStatus::Ok;
+  return PortStatus::Ok;
 }
 
-StoreStatus MemoryNvStore::write(uint8_t slot, size_t offset, const uint8_t* data, size_t length) {
-  if (!inSlot(slot, offset, length) || fail_writes) return StoreStatus::Error;
+PortStatus MemoryNvStore::write(uint8_t slot, size_t offset, const uint8_t* data, size_t length) {
+  if (!inSlot(slot, offset, length) || fail_writes) return PortStatus::Error;
   std::memcpy(bytes.data() + slot * kStoreSlotBytes + offset, data, length);
-  return StoreStatus::Ok;
+  return PortStatus::Ok;
 }
 
 bool TimedTelecommandPort::load(const std::vector<uint8_t>& stream, std::string& error) {

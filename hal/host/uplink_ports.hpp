@@ -20,8 +20,8 @@ class FileNvStore final : public NvStorePort {
  public:
   bool open(const std::string& path, std::string& error);
   size_t slotBytes() const override { return kStoreSlotBytes; }
-  StoreStatus read(uint8_t slot, size_t offset, uint8_t* buf, size_t length) override;
-  StoreStatus write(uint8_t slot, size_t offset, const uint8_t* data, size_t length) override;
+  PortStatus read(uint8_t slot, size_t offset, uint8_t* buf, size_t length) override;
+  PortStatus write(uint8_t slot, size_t offset, const uint8_t* data, size_t length) override;
 
  private:
   std::string path_;
@@ -32,8 +32,8 @@ class MemoryNvStore final : public NvStorePort {
  public:
   MemoryNvStore() { bytes.fill(0); }
   size_t slotBytes() const override { return kStoreSlotBytes; }
-  StoreStatus read(uint8_t slot, size_t offset, uint8_t* buf, size_t length) override;
-  StoreStatus write(uint8_t slot, size_t offset, const uint8_t* data, size_t length) override;
+  PortStatus read(uint8_t slot, size_t offset, uint8_t* buf, size_t length) override;
+  PortStatus write(uint8_t slot, size_t offset, const uint8_t* data, size_t length) override;
   std::array<uint8_t, NvStorePort::kSlotCount * kStoreSlotBytes> bytes;
   bool fail_writes = false;
 };

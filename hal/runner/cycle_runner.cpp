@@ -100,22 +100,20 @@ void CycleRunner::drainGps() {
 void CycleRunner::sendTm(const CycleOutput& out) {
   uint8_t pkt[kMaxMissionPacketBytes];
   AttitudeTm att{};
-  att.seq_count = att_seq_;
+  att.seq_count = nextSeq(att_seq_);
   att.t_s = out.t_s;
   att.q_j2000_from_cam = out.q_j2000_from_cam;
   att.mode = static_cast<uint8_t>(out.mode);
   att.flags = out.flags;
   att.table_id = out.table_id;
   att.phase_rad = out.phase_rad;
-  att_seq_ = static_cast<uint16_t>((att_seq_ + 1u) & kSeqCountMask);
   send(pkt, encodeAttitudeTm(att, pkt, sizeof pkt));
 
   if (diag_every_ == 0u || (cycle_ % diag_every_) != 0u) {
     return;
   }
   DiagnosticsTm diag{};
-  diag.seq_count = diag_seq_;
-  diag_seq_ = static_cast<uint16_t>((diag_seq_ + 1u) & kSeqCountMask);
+  diag.seq_count = nextSeq(diag_seq_);
   diag.t_s = out.t_s;
   diag.mode = static_cast<uint8_t>(out.mode);
   diag.iba_valid_mask = out.iba_valid_mask;
@@ -143,10 +141,10 @@ void CycleRunner::send(const uint8_t* packet, size_t length) {
     ++counters_.tm_encode_errors;  // e.g. an epoch the CUC cannot carry: nothing to send
     return;
   }
-  const SendStatus st = tm_.send(packet, length);
-  counters_.tm_sent += st == SendStatus::SendOk ? 1u : 0u;
-  counters_.tm_retry += st == SendStatus::Retry ? 1u : 0u;
-  counters_.tm_errors += st == SendStatus::Error ? 1u : 0u;
+  const PortStatus st = tm_.send(packet, length);
+  counters_.tm_sent += st == PortStatus::Ok ? 1u : 0u;
+  counters_.tm_retry += st == PortStatus::Retry ? 1u : 0u;
+  counters_.tm_errors += st == PortStatus::Error ? 1u : 0u;
 }
 
 void CycleRunner::attachTableService(TableService& service, TelecommandPort& tc, TableStore* store) {

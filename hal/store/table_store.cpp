@@ -13,7 +13,7 @@ TableStore::SlotState TableStore::check(uint8_t slot, uint8_t* scratch, uint32_t
                                         size_t& length) {
   uint8_t header[kStoreHeaderBytes];
   if (port_.slotBytes() < kStoreSlotBytes ||
-      port_.read(slot, 0, header, sizeof header) != StoreStatus::Ok) {
+      port_.read(slot, 0, header, sizeof header) != PortStatus::Ok) {
     return SlotState::Corrupt;
   }
   if (getU32(header) != kStoreMagic) {
@@ -25,8 +25,8 @@ TableStore::SlotState TableStore::check(uint8_t slot, uint8_t* scratch, uint32_t
   length = getU16(header + 8);
   if (getU16(header + 10) != 0u || length > kMaxValidTableImageSize || length == 0u) return SlotState::Corrupt;
   uint8_t crc[2];
-  if (port_.read(slot, kStoreHeaderBytes, scratch, length) != StoreStatus::Ok ||
-      port_.read(slot, kStoreHeaderBytes + length, crc, sizeof crc) != StoreStatus::Ok) {
+  if (port_.read(slot, kStoreHeaderBytes, scratch, length) != PortStatus::Ok ||
+      port_.read(slot, kStoreHeaderBytes + length, crc, sizeof crc) != PortStatus::Ok) {
     return SlotState::Corrupt;
   }
   const uint16_t c = crc16Ccitt(scratch, length, crc16Ccitt(header, sizeof header));
@@ -71,7 +71,7 @@ StoreHealth TableStore::restore(TableService& service, Compensator& comp) {
     newest_slot_ = seq[1] > seq[0] ? 1u : 0u;
     service.postEvent(TableEventId::StoreCorrupt, 2u, 0, 0);
   }
-  service.setStoreHealth(static_cast<uint8_t>(health), sequence_);
+  service.setStoreHealth(health, sequence_);
   return health;
 }
 
@@ -89,17 +89,17 @@ StoreHealth TableStore::save(const uint8_t* image, size_t length, uint16_t table
   // Header last: a save cut short before it leaves the slot's old record invalid, never a
   // header that vouches for half-written octets (the CRC would catch that too).
   const bool ok = length <= kMaxValidTableImageSize && port_.slotBytes() >= kStoreSlotBytes &&
-                  port_.write(slot, kStoreHeaderBytes, image, length) == StoreStatus::Ok &&
-                  port_.write(slot, kStoreHeaderBytes + length, crc, sizeof crc) == StoreStatus::Ok &&
-                  port_.write(slot, 0, header, sizeof header) == StoreStatus::Ok;
+                  port_.write(slot, kStoreHeaderBytes, image, length) == PortStatus::Ok &&
+                  port_.write(slot, kStoreHeaderBytes + length, crc, sizeof crc) == PortStatus::Ok &&
+                  port_.write(slot, 0, header, sizeof header) == PortStatus::Ok;
   if (!ok) {
     service.postEvent(TableEventId::StoreWriteFailed, slot, table_id, seq);
-    service.setStoreHealth(static_cast<uint8_t>(StoreHealth::WriteFailed), sequence_);
+    service.setStoreHealth(StoreHealth::WriteFailed, sequence_);
     return StoreHealth::WriteFailed;
   }
   newest_slot_ = slot;
   sequence_ = seq;
-  service.setStoreHealth(static_cast<uint8_t>(StoreHealth::Ok), sequence_);
+  service.setStoreHealth(StoreHealth::Ok, sequence_);
   return StoreHealth::Ok;
 }
 

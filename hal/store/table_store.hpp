@@ -22,14 +22,6 @@ constexpr uint32_t kStoreMagic = 0x4C464553u;  // "LFES"
 constexpr size_t kStoreHeaderBytes = 12;
 constexpr size_t kStoreSlotBytes = kStoreHeaderBytes + kMaxValidTableImageSize + 2;  // 1510
 
-enum class StoreHealth : uint8_t {
-  Ok = 0,           // restored from the newest copy, the other copy valid or empty
-  OneCopyBad = 1,   // one copy corrupt: restored from the other
-  NoValidCopy = 2,  // no copy valid (at least one corrupt): no correction
-  Empty = 3,        // never written: no correction
-  WriteFailed = 4   // the last save failed (the previous copy remains)
-};
-
 class TableStore {
  public:
   explicit TableStore(NvStorePort& port) : port_(port), newest_slot_(0), sequence_(0) {}

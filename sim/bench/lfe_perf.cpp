@@ -249,11 +249,11 @@ class Queue final : public lfe::hal::StarSensorPort, public lfe::hal::GpsPort, p
 
 class CountingSink final : public lfe::hal::TelemetrySink {
  public:
-  lfe::hal::SendStatus send(const uint8_t* packet, size_t length) override {
+  lfe::hal::PortStatus send(const uint8_t* packet, size_t length) override {
     (void)packet;
     ++packets;
     bytes += length;
-    return lfe::hal::SendStatus::SendOk;
+    return lfe::hal::PortStatus::Ok;
   }
   uint64_t packets = 0, bytes = 0;
 };

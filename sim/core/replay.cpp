@@ -99,7 +99,7 @@ class CsvWriter {
 class UplinkTapSink final : public hal::TelemetrySink {
  public:
   explicit UplinkTapSink(hal::TelemetrySink& next) : next_(next) {}
-  hal::SendStatus send(const uint8_t* p, size_t n) override {
+  hal::PortStatus send(const uint8_t* p, size_t n) override {
     hal::PacketInfo info{};
     if (hal::peekPacket(p, n, info) && (info.apid == hal::kApidTableAck || info.apid == hal::kApidTableEvent)) {
       kept.insert(kept.end(), p, p + n);

@@ -141,7 +141,7 @@ void writeStore(const std::string& path, const std::vector<uint8_t>& image) {
   TableService service;
   uint16_t id = 0;
   if (validateTable(image.data(), image.size(), &id) != TableStatus::Ok ||
-      store.save(image.data(), image.size(), id, service) != hal::StoreHealth::Ok) {
+      store.save(image.data(), image.size(), id, service) != lfe::StoreHealth::Ok) {
     throw std::runtime_error("cannot write the initial store '" + path + "'");
   }
 }

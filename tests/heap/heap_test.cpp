@@ -101,10 +101,10 @@ class PreparedPort final : public lfe::hal::StarSensorPort,
 
 class Sink final : public lfe::hal::TelemetrySink {
  public:
-  lfe::hal::SendStatus send(const uint8_t* p, size_t n) override {
+  lfe::hal::PortStatus send(const uint8_t* p, size_t n) override {
     bytes += n;
     last = p[n - 1];
-    return lfe::hal::SendStatus::SendOk;
+    return lfe::hal::PortStatus::Ok;
   }
   unsigned long bytes = 0;
   uint8_t last = 0;
@@ -114,15 +114,15 @@ class Sink final : public lfe::hal::TelemetrySink {
 class Store final : public lfe::hal::NvStorePort {
  public:
   size_t slotBytes() const override { return lfe::hal::kStoreSlotBytes; }
-  lfe::hal::StoreStatus read(uint8_t s, size_t off, uint8_t* b, size_t n) override {
-    if (s >= kSlotCount || off + n > lfe::hal::kStoreSlotBytes) return lfe::hal::StoreStatus::Error;
+  lfe::hal::PortStatus read(uint8_t s, size_t off, uint8_t* b, size_t n) override {
+    if (s >= kSlotCount || off + n > lfe::hal::kStoreSlotBytes) return lfe::hal::PortStatus::Error;
     std::memcpy(b, &bytes_[s][off], n);
-    return lfe::hal::StoreStatus::Ok;
+    return lfe::hal::PortStatus::Ok;
   }
-  lfe::hal::StoreStatus write(uint8_t s, size_t off, const uint8_t* d, size_t n) override {
-    if (s >= kSlotCount || off + n > lfe::hal::kStoreSlotBytes) return lfe::hal::StoreStatus::Error;
+  lfe::hal::PortStatus write(uint8_t s, size_t off, const uint8_t* d, size_t n) override {
+    if (s >= kSlotCount || off + n > lfe::hal::kStoreSlotBytes) return lfe::hal::PortStatus::Error;
     std::memcpy(&bytes_[s][off], d, n);
-    return lfe::hal::StoreStatus::Ok;
+    return lfe::hal::PortStatus::Ok;
   }
 
  private:

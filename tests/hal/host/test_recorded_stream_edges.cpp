@@ -105,7 +105,7 @@ TEST(RecordedStreamEdges, NoTrustedTimeTag) {
 }
 
 // FileTelemetrySink: an unwritable path is an error naming it; without a file TM is counted and
-// discarded; a failing write is reported as SendStatus::Error.
+// discarded; a failing write is reported as PortStatus::Error.
 TEST(RecordedStreamEdges, TelemetrySinkErrors) {
   lfe::hal::host::FileTelemetrySink bad;
   std::string err;
@@ -114,7 +114,7 @@ TEST(RecordedStreamEdges, TelemetrySinkErrors) {
 
   lfe::hal::host::FileTelemetrySink none;
   const uint8_t packet[4] = {1, 2, 3, 4};
-  CHECK(none.send(packet, sizeof packet) == lfe::hal::SendStatus::SendOk);
+  CHECK(none.send(packet, sizeof packet) == lfe::hal::PortStatus::Ok);
   CHECK_EQUAL(1u, none.packets());
 
   lfe::hal::host::FileTelemetrySink full;
@@ -124,6 +124,6 @@ TEST(RecordedStreamEdges, TelemetrySinkErrors) {
   CHECK(full.open("/dev/full", err));
   // Larger than any stream buffer, so the write reaches the device (ENOSPC) now.
   const std::vector<uint8_t> big(1u << 20, 0x55u);
-  CHECK(full.send(big.data(), big.size()) == lfe::hal::SendStatus::Error);
+  CHECK(full.send(big.data(), big.size()) == lfe::hal::PortStatus::Error);
   CHECK_EQUAL(1u, full.packets());
 }

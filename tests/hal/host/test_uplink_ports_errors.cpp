@@ -1,6 +1,6 @@
 // Host uplink ports (hal/host/uplink_ports): the I/O error paths. The store file is opened,
 // sought and closed on every access (uplink_ports.hpp), so a file that disappears, shrinks or
-// cannot be created shows as a store error (StoreStatus::Error), which the table store turns into
+// cannot be created shows as a store error (PortStatus::Error), which the table store turns into
 // a corrupt copy or a failed save (docs/design/uplink.md UPL-012/013); a TC stream that is not
 // whole CCSDS packets is refused at load with the octet where framing failed.
 #include <cstdint>
@@ -42,7 +42,7 @@ TEST(FileNvStoreErrors, OpenCreatesOrRefuses) {
   CHECK_TEXT(f.open(path, err), err.c_str());
   LONGS_EQUAL(kFileBytes, fileSize(path));
   uint8_t b[16] = {1};
-  CHECK(f.read(1, kStoreSlotBytes - 16u, b, sizeof b) == StoreStatus::Ok);
+  CHECK(f.read(1, kStoreSlotBytes - 16u, b, sizeof b) == PortStatus::Ok);
   for (uint8_t v : b) LONGS_EQUAL(0, v);
   { std::ofstream(path, std::ios::trunc); }  // zero octets
   host::FileNvStore g;
@@ -65,17 +65,17 @@ TEST(FileNvStoreErrors, OutsideTheSlotRefused) {
   std::string err;
   CHECK_TEXT(f.open(path, err), err.c_str());
   uint8_t b[4] = {0xA5, 0xA5, 0xA5, 0xA5};
-  CHECK(f.write(2, 0, b, 1) == StoreStatus::Error);
-  CHECK(f.read(2, 0, b, 1) == StoreStatus::Error);
-  CHECK(f.write(0, kStoreSlotBytes + 1u, b, 0) == StoreStatus::Error);
-  CHECK(f.read(0, kStoreSlotBytes - 3u, b, 4) == StoreStatus::Error);
-  CHECK(f.write(0, kStoreSlotBytes - 3u, b, 4) == StoreStatus::Error);
-  CHECK(f.write(0, kStoreSlotBytes - 4u, b, 4) == StoreStatus::Ok);
+  CHECK(f.write(2, 0, b, 1) == PortStatus::Error);
+  CHECK(f.read(2, 0, b, 1) == PortStatus::Error);
+  CHECK(f.write(0, kStoreSlotBytes + 1u, b, 0) == PortStatus::Error);
+  CHECK(f.read(0, kStoreSlotBytes - 3u, b, 4) == PortStatus::Error);
+  CHECK(f.write(0, kStoreSlotBytes - 3u, b, 4) == PortStatus::Error);
+  CHECK(f.write(0, kStoreSlotBytes - 4u, b, 4) == PortStatus::Ok);
   LONGS_EQUAL(kFileBytes, fileSize(path));  // slot 0's end, not slot 1's start
   uint8_t c[4] = {};
-  CHECK(f.read(1, 0, c, 4) == StoreStatus::Ok);
+  CHECK(f.read(1, 0, c, 4) == PortStatus::Ok);
   LONGS_EQUAL(0, c[0]);
-  CHECK(f.read(0, kStoreSlotBytes - 4u, c, 4) == StoreStatus::Ok);
+  CHECK(f.read(0, kStoreSlotBytes - 4u, c, 4) == PortStatus::Ok);
   LONGS_EQUAL(0xA5, c[3]);
   std::remove(path.c_str());
 }
@@ -97,8 +97,8 @@ TEST(FileNvStoreErrors, FileGoneOrShortAfterOpen) {
   }
   { std::ofstream cut(path, std::ios::binary | std::ios::trunc); cut.write("LFES", 4); }
   uint8_t b[8];
-  CHECK(f.read(0, 0, b, sizeof b) == StoreStatus::Error);  // 4 of 8 octets there
-  CHECK(f.read(1, 0, b, sizeof b) == StoreStatus::Error);  // beyond the end
+  CHECK(f.read(0, 0, b, sizeof b) == PortStatus::Error);  // 4 of 8 octets there
+  CHECK(f.read(1, 0, b, sizeof b) == PortStatus::Error);  // beyond the end
   {
     TableStore store(f);
     TableService svc;
@@ -107,15 +107,15 @@ TEST(FileNvStoreErrors, FileGoneOrShortAfterOpen) {
     CHECK_FALSE(comp.hasTable());
   }
   std::remove(path.c_str());
-  CHECK(f.read(0, 0, b, sizeof b) == StoreStatus::Error);
-  CHECK(f.write(0, 0, b, sizeof b) == StoreStatus::Error);
+  CHECK(f.read(0, 0, b, sizeof b) == PortStatus::Error);
+  CHECK(f.write(0, 0, b, sizeof b) == PortStatus::Error);
   std::ifstream none(path);
   CHECK_FALSE(none.good());  // not recreated by the write
   TableStore store(f);
   TableService svc;
   const std::vector<uint8_t> img = uplink_test::makeImage(32);
   CHECK(store.save(img.data(), img.size(), 32, svc) == StoreHealth::WriteFailed);
-  LONGS_EQUAL(static_cast<int>(StoreHealth::WriteFailed), svc.status(Compensator()).store_status);
+  CHECK(StoreHealth::WriteFailed == svc.status(Compensator()).store_status);
 }
 
 TEST_GROUP(MemoryNvStore){};
@@ -124,15 +124,15 @@ TEST_GROUP(MemoryNvStore){};
 TEST(MemoryNvStore, BoundsAndWriteFailure) {
   host::MemoryNvStore m;
   uint8_t b[2] = {7, 8};
-  CHECK(m.write(2, 0, b, 2) == StoreStatus::Error);
-  CHECK(m.read(0, kStoreSlotBytes - 1u, b, 2) == StoreStatus::Error);
-  CHECK(m.write(1, kStoreSlotBytes - 2u, b, 2) == StoreStatus::Ok);
+  CHECK(m.write(2, 0, b, 2) == PortStatus::Error);
+  CHECK(m.read(0, kStoreSlotBytes - 1u, b, 2) == PortStatus::Error);
+  CHECK(m.write(1, kStoreSlotBytes - 2u, b, 2) == PortStatus::Ok);
   LONGS_EQUAL(7, m.bytes[kFileBytes - 2u]);
   m.fail_writes = true;
   b[0] = 9;
-  CHECK(m.write(1, kStoreSlotBytes - 2u, b, 2) == StoreStatus::Error);
+  CHECK(m.write(1, kStoreSlotBytes - 2u, b, 2) == PortStatus::Error);
   uint8_t c[2] = {};
-  CHECK(m.read(1, kStoreSlotBytes - 2u, c, 2) == StoreStatus::Ok);
+  CHECK(m.read(1, kStoreSlotBytes - 2u, c, 2) == PortStatus::Ok);
   LONGS_EQUAL(7, c[0]);
 }
 

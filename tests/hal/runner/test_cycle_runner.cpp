@@ -31,8 +31,8 @@ struct QueuePort final : public lfe::hal::StarSensorPort, public lfe::hal::GpsPo
 
 struct Sink final : public lfe::hal::TelemetrySink {
   std::vector<std::vector<uint8_t>> sent;
-  lfe::hal::SendStatus answer = lfe::hal::SendStatus::SendOk;
-  lfe::hal::SendStatus send(const uint8_t* p, size_t n) override {
+  lfe::hal::PortStatus answer = lfe::hal::PortStatus::Ok;
+  lfe::hal::PortStatus send(const uint8_t* p, size_t n) override {
     sent.emplace_back(p, p + n);
     return answer;
   }
@@ -113,9 +113,9 @@ TEST(CycleRunner, TelemetryCadenceAndContent) {
   const auto& d = r.sink.sent[5];  // cycle 3: att(0) diag att(1) att(2) att(3) diag
   CHECK(lfe::hal::decodeDiagnosticsTm(d.data(), d.size(), diag) == lfe::Reject::None);
   CHECK_EQUAL(1, diag.seq_count);
-  r.sink.answer = lfe::hal::SendStatus::Retry;
+  r.sink.answer = lfe::hal::PortStatus::Retry;
   runner.runCycle(kT0 + 0.6, out);  // cycle 6: attitude + diagnostics, both refused with Retry
-  r.sink.answer = lfe::hal::SendStatus::Error;
+  r.sink.answer = lfe::hal::PortStatus::Error;
   runner.runCycle(kT0 + 0.7, out);  // cycle 7: attitude only, Error
   CHECK_EQUAL(8u, runner.counters().tm_sent);
   CHECK_EQUAL(2u, runner.counters().tm_retry);

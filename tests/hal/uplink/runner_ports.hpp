@@ -33,9 +33,9 @@ struct Queue final : public lfe::hal::TelecommandPort, public lfe::hal::StarSens
 
 struct Sink final : public lfe::hal::TelemetrySink {
   std::vector<Packet> tm;
-  lfe::hal::SendStatus send(const uint8_t* p, size_t n) override {
+  lfe::hal::PortStatus send(const uint8_t* p, size_t n) override {
     tm.emplace_back(p, p + n);
-    return lfe::hal::SendStatus::SendOk;
+    return lfe::hal::PortStatus::Ok;
   }
   // Every TM packet the decoder T accepts, decoded.
   template <typename T, typename Decode>

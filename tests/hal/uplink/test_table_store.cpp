@@ -27,15 +27,15 @@ struct FaultyStore final : public NvStorePort {
   int fail_write_at = -1;
   int writes = 0;
   size_t slotBytes() const override { return slot_bytes; }
-  StoreStatus read(uint8_t s, size_t off, uint8_t* b, size_t n) override {
-    if (s >= kSlotCount || off + n > kStoreSlotBytes || off + n > fail_read_from[s]) return StoreStatus::Error;
+  PortStatus read(uint8_t s, size_t off, uint8_t* b, size_t n) override {
+    if (s >= kSlotCount || off + n > kStoreSlotBytes || off + n > fail_read_from[s]) return PortStatus::Error;
     std::memcpy(b, &bytes[s][off], n);
-    return StoreStatus::Ok;
+    return PortStatus::Ok;
   }
-  StoreStatus write(uint8_t s, size_t off, const uint8_t* d, size_t n) override {
-    if (writes++ == fail_write_at || s >= kSlotCount || off + n > kStoreSlotBytes) return StoreStatus::Error;
+  PortStatus write(uint8_t s, size_t off, const uint8_t* d, size_t n) override {
+    if (writes++ == fail_write_at || s >= kSlotCount || off + n > kStoreSlotBytes) return PortStatus::Error;
     std::memcpy(&bytes[s][off], d, n);
-    return StoreStatus::Ok;
+    return PortStatus::Ok;
   }
   // A record as table_store.hpp lays it out; the CRC over what is written (fields as given).
   void record(uint8_t s, uint32_t seq, const std::vector<uint8_t>& img, uint16_t spare = 0,
@@ -118,7 +118,7 @@ TEST(TableStore, ErasedIsEmptyOtherHeadersCorrupt) {
   const Restored r1 = restoreFrom(ones);
   CHECK(r1.health == StoreHealth::Empty);
   CHECK(r1.events.empty());
-  LONGS_EQUAL(static_cast<int>(StoreHealth::Empty), r1.status.store_status);
+  CHECK(StoreHealth::Empty == r1.status.store_status);
   FaultyStore uniform;
   std::memset(uniform.bytes[0], 0x55, kStoreHeaderBytes);
   const Restored r2 = restoreFrom(uniform);
@@ -241,7 +241,7 @@ TEST(TableStore, SaveFailuresKeepPreviousCopy) {
     LONGS_EQUAL(22, ev[0].table_id);
     LONGS_EQUAL(2, ev[0].aux);
     const Compensator none;
-    LONGS_EQUAL(static_cast<int>(StoreHealth::WriteFailed), svc.status(none).store_status);
+    CHECK(StoreHealth::WriteFailed == svc.status(none).store_status);
     const Restored r = restoreFrom(nv);
     LONGS_EQUAL(21, r.table_id);
     // A failure before the header leaves slot 0 erased apart from image/CRC octets: empty header.

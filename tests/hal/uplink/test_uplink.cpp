@@ -28,15 +28,15 @@ struct MemStore final : public NvStorePort {
   uint8_t bytes[kSlotCount][kStoreSlotBytes] = {};
   bool fail = false;
   size_t slotBytes() const override { return kStoreSlotBytes; }
-  StoreStatus read(uint8_t s, size_t off, uint8_t* b, size_t n) override {
-    if (s >= kSlotCount || off + n > kStoreSlotBytes) return StoreStatus::Error;
+  PortStatus read(uint8_t s, size_t off, uint8_t* b, size_t n) override {
+    if (s >= kSlotCount || off + n > kStoreSlotBytes) return PortStatus::Error;
     std::memcpy(b, &bytes[s][off], n);
-    return StoreStatus::Ok;
+    return PortStatus::Ok;
   }
-  StoreStatus write(uint8_t s, size_t off, const uint8_t* d, size_t n) override {
-    if (fail || s >= kSlotCount || off + n > kStoreSlotBytes) return StoreStatus::Error;
+  PortStatus write(uint8_t s, size_t off, const uint8_t* d, size_t n) override {
+    if (fail || s >= kSlotCount || off + n > kStoreSlotBytes) return PortStatus::Error;
     std::memcpy(&bytes[s][off], d, n);
-    return StoreStatus::Ok;
+    return PortStatus::Ok;
   }
 };
 
@@ -358,7 +358,7 @@ TEST(UplinkRunner, CorruptStoreFallsBack) {
     r.cycle();
     LONGS_EQUAL(1, r.sink.count(TableEventId::StoreCorrupt));
     LONGS_EQUAL(1, r.sink.count(TableEventId::StoreRestored));
-    LONGS_EQUAL(static_cast<int>(StoreHealth::OneCopyBad), r.svc.status(r.comp).store_status);
+    CHECK(StoreHealth::OneCopyBad == r.svc.status(r.comp).store_status);
   }
   nv.bytes[1][5] ^= 0x80u;  // the sequence number of the other copy
   Board z(nv);
@@ -386,7 +386,7 @@ TEST(UplinkRunner, FailedSaveKeepsPreviousCopy) {
   b.install(72);
   LONGS_EQUAL(72, b.comp.table().table_id);  // active in RAM
   LONGS_EQUAL(1, b.sink.count(TableEventId::StoreWriteFailed));
-  LONGS_EQUAL(static_cast<int>(StoreHealth::WriteFailed), b.svc.status(b.comp).store_status);
+  CHECK(StoreHealth::WriteFailed == b.svc.status(b.comp).store_status);
   nv.fail = false;
   Board r(nv);
   r.store.restore(r.svc, r.comp);
