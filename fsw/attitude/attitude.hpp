@@ -2,7 +2,7 @@
 // Requirement IDs: docs/design/attitude.md (ATT-xxx).
 //
 // Frames: J2000 (inertial), body (x along track, y cross track, z nadir), sensor X (boresight +Z).
-// A pair's "virtual body frame" (the seed's AB, AC, BC datum) is the body frame as two heads'
+// A pair's "virtual body frame" (Wang et al.'s AB, AC, BC datum) is the body frame as two heads'
 // boresights define it; with the nominal installation and no deformation it equals the body frame.
 #pragma once
 

@@ -397,7 +397,7 @@ void Compensator::step(double t_s, CycleOutput& out) {
     }
   }
 
-  // 2. Pair attitudes and the inter-boresight monitor (the seed's LFE detector, Figs 1-3).
+  // 2. Pair attitudes and the inter-boresight monitor (Wang et al.'s LFE detector, Figs 1-3).
   PairAttitude pair[kPairCount];
   unsigned pair_mask = 0u;
   for (int p = 0; p < kPairCount; ++p) {

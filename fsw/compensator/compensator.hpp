@@ -1,4 +1,4 @@
-// The on-board LFE compensator: one cycle of BRIEF.md "One on-board cycle".
+// The on-board LFE compensator: one cycle of docs/conventions.md "Cycle".
 // Requirement IDs: docs/design/compensator.md (CMP-xxx).
 //
 // Use: configure() once; installTable() at start, or through the uplink's table service at a

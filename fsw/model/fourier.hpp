@@ -1,4 +1,4 @@
-// The LFE Fourier model of one datum set (seed eq. 1 plus a constant term a0, BRIEF "Model"):
+// The LFE Fourier model of one datum set (Wang et al. eq. 1 plus a constant term a0, docs/conventions.md "Model"):
 //   angle(u) = a0 + sum_{n=1..M} (a_n cos(n u) + b_n sin(n u))   per axis (yaw, roll, pitch).
 // The harmonics cos(n u), sin(n u) are computed once per cycle (one sinCos) and shared by every
 // datum set evaluated in that cycle. Requirement IDs: docs/design/model.md (MDL-xxx).

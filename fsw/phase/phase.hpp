@@ -1,5 +1,5 @@
-// Phase of the LFE model: the seed's time phase omega0 (t - t0), or the argument of latitude u of
-// the GPS fix (BRIEF "Phase"). Requirement IDs: docs/design/phase.md (PHS-xxx).
+// Phase of the LFE model: Wang et al.'s time phase omega0 (t - t0), or the argument of latitude u of
+// the GPS fix (docs/conventions.md "Model"). Requirement IDs: docs/design/phase.md (PHS-xxx).
 #pragma once
 
 #include "math/trig.hpp"

@@ -23,8 +23,8 @@ enum class SetId : uint8_t { AB = 0, AC = 1, BC = 2, A = 3, B = 4, C = 5, ABC = 
 constexpr int kSetCount = static_cast<int>(SetId::kCount);
 
 enum class PhaseSource : uint8_t {
-  Time = 0,              // u = omega0 (t - t0)          (seed eq. 1)
-  ArgumentOfLatitude = 1 // u from the GPS ECEF state     (BRIEF: does not drift with the period)
+  Time = 0,              // u = omega0 (t - t0)          (Wang et al. eq. 1)
+  ArgumentOfLatitude = 1 // u from the GPS ECEF state     (does not drift with the period)
 };
 
 // A table coefficient [arcsec]: binary32, the wire type (format v2), so that the decoded table

@@ -1,7 +1,7 @@
 // Tests of fsw/model/fourier (docs/design/model.md, MDL-xxx).
 // Reference values: direct evaluation of a0 + sum a_n cos(n u) + b_n sin(n u) with the host's
 // long double libm (cosl, sinl: 11+ bits beyond double), each cos(n u) computed on its own.
-// Coefficients are random with fixed seeds (reproducible), of the seed paper's magnitudes.
+// Coefficients are random with fixed seeds (reproducible), of Wang et al.'s magnitudes.
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
@@ -41,7 +41,7 @@ constexpr double kHarmonicErrorPerOrder = 5.0e-16;
 constexpr double kModelRelativeBound = (kMaxHarmonics + 2) / 16777216.0 + 1.0e-12;
 
 DatumSet randomSet(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> offset(-40.0, 40.0);     // [arcsec] seed Figs 7-9
+  std::uniform_real_distribution<double> offset(-40.0, 40.0);     // [arcsec] Wang et al. Figs 7-9
   std::uniform_real_distribution<double> harmonic(-20.0, 20.0);  // [arcsec]
   DatumSet set{};
   for (int axis = 0; axis < kAxisCount; ++axis) {

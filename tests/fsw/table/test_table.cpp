@@ -58,8 +58,8 @@ CoefficientTable zeroTable() {
   return t;
 }
 
-// A valid ArgumentOfLatitude table with reference BC, coefficients of the seed's magnitudes
-// (BRIEF "Facts for the simulator": datum conversions of 5..40"), decaying with the harmonic.
+// A valid ArgumentOfLatitude table with reference BC, coefficients of Wang et al.'s magnitudes
+// (Wang et al.: datum conversions of 5..40"), decaying with the harmonic.
 CoefficientTable makeTable(int harmonics, uint8_t mask, Pair reference, uint64_t seed) {
   CoefficientTable t = zeroTable();
   t.table_id = 0x1234;
