@@ -41,7 +41,7 @@ add_test(NAME bench.replay
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_replay_check.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
                  ${CMAKE_CURRENT_BINARY_DIR}/bench-replay-out)
 
-# CLI-003 / POS-007: lfe-ground evaluate end to end on a one-pass scenario (generate, replay
+# CLI-003 / POS-007: lfe-sim evaluate end to end on a one-pass scenario (generate, replay
 # without and with the true table, evaluate), help, errors naming the file.
 add_test(NAME cli.evaluate
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/evaluate_cli_check.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}

@@ -16,9 +16,6 @@ check 0 "lfe-sim --help" "$bin/lfe-sim" --help
 check 0 "lfe-sim replay --help" "$bin/lfe-sim" replay --help
 check 0 "lfe-sim simple --help" "$bin/lfe-sim" simple --help
 check 0 "lfe-sim compare --help" "$bin/lfe-sim" compare --help
-check 0 "lfe-sim import-gracefo --help" "$bin/lfe-sim" import-gracefo --help
-check 1 "import-gracefo of a directory without products" "$bin/lfe-sim" import-gracefo --data "$out" --satellite C --out "$out/gf"
-grep -q "no SCA1A file for satellite C" "$out/stderr" || { echo "FAIL: import-gracefo error does not name the product"; fail=$((fail + 1)); }
 check 0 "lfe-bench --help" "$bin/lfe-bench" --help
 check 1 "replay of a missing file" "$bin/lfe-sim" replay --telemetry /nonexistent --out "$out/x.csv"
 grep -q "nonexistent" "$out/stderr" || { echo "FAIL: error does not name the missing file"; fail=$((fail + 1)); }
@@ -30,6 +27,9 @@ check 1 "lfe-sim with no command" "$bin/lfe-sim"
 # lfe-ground table build / show: the true model file rebuilds the writer's table byte for byte
 # (same id and window), show accepts it and refuses a corrupted copy.
 check 0 "lfe-ground --help" "$bin/lfe-ground" --help
+check 0 "lfe-ground import-gracefo --help" "$bin/lfe-ground" import-gracefo --help
+check 1 "import-gracefo of a directory without products" "$bin/lfe-ground" import-gracefo --data "$out" --satellite C --out "$out/gf"
+grep -q "no SCA1A file for satellite C" "$out/stderr" || { echo "FAIL: import-gracefo error does not name the product"; fail=$((fail + 1)); }
 check 0 "lfe-ground table build --help" "$bin/lfe-ground" table build --help
 check 0 "lfe-ground table build" "$bin/lfe-ground" table build --internal "$out/rec/model-true.json" \
   --external "$out/rec/model-true.json" --table-id 1 --valid-from 1399913600 --valid-until 1402592000 \
@@ -97,10 +97,10 @@ PY
 check 1 "from-dump with a refused segment" "$bin/lfe-ground" table from-dump --tm "$out/tm-gap.bin" --out "$out/x.bin"
 grep -q "incomplete: 128 octets missing in 1 gap(s): 128..255 (1 dump packet(s) refused by the TM decoder)" "$out/stderr" || {
   echo "FAIL: gap not reported"; cat "$out/stderr"; fail=$((fail + 1)); }
-# lfe-sim generate and lfe-ground evaluate-internal (GEN, FIT-1xx): help, a bad scenario names the
+# lfe-sim generate and lfe-sim evaluate-internal (GEN, FIT-1xx): help, a bad scenario names the
 # field, a short run writes the documented files, the true model assesses cleanly.
 check 0 "lfe-sim generate --help" "$bin/lfe-sim" generate --help
-check 0 "lfe-ground evaluate-internal --help" "$bin/lfe-ground" evaluate-internal --help
+check 0 "lfe-sim evaluate-internal --help" "$bin/lfe-sim" evaluate-internal --help
 printf '{"format": "lfe-scenario-1", "heads": {"rate_hz": 99}}' >"$out/bad-scenario.json"
 check 1 "generate with an out-of-range field" "$bin/lfe-sim" generate --scenario "$out/bad-scenario.json" --out "$out/gen-bad"
 grep -q "heads.rate_hz" "$out/stderr" || { echo "FAIL: bad scenario error does not name heads.rate_hz"; fail=$((fail + 1)); }
@@ -109,7 +109,7 @@ check 0 "generate 0.005 days" "$bin/lfe-sim" generate --scenario "$(dirname "$0"
 for f in telemetry/day-01.bin truth/day-01.csv manoeuvres.csv mission.json model-true.json summary.json; do
   n=$((n + 1)); [ -s "$out/gen/$f" ] || { echo "FAIL: generate did not write $f"; fail=$((fail + 1)); }
 done
-check 0 "evaluate-internal of the true model" "$bin/lfe-ground" evaluate-internal --truth "$out/gen/truth/day-01.csv" \
+check 0 "evaluate-internal of the true model" "$bin/lfe-sim" evaluate-internal --truth "$out/gen/truth/day-01.csv" \
   --model "$out/gen/model-true.json"
 grep -q '"mode_switch_jump_max_arcsec"' "$out/stdout" || { echo "FAIL: evaluate-internal JSON lacks the jump"; fail=$((fail + 1)); }
 echo "$((n - fail)) passed, $fail failed"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CLI-003 / POS-007: lfe-ground evaluate at tool level, end to end: a short paper-like scenario
+# CLI-003 / POS-007: lfe-sim evaluate at tool level, end to end: a short paper-like scenario
 # with one side-swing pass (one site under the track 2000 s after the start) -> generate -> replay
 # without a table and with the true table (model-true.json as internal and external sets) ->
 # evaluate: before tens of metres (the LFE), after a few metres (the star trackers' noise), the
@@ -18,8 +18,8 @@ check() {  # expect_rc (nz: any non-zero, CLI11's own code) description command.
 expect() {  # file pattern what
   n=$((n + 1)); grep -q -- "$2" "$1" || { say "$3"; cat "$1"; }
 }
-g="$bin/lfe-ground"
-check 0 "evaluate --help" "$g" evaluate --help
+g="$bin/lfe-ground" sim="$bin/lfe-sim"
+check 0 "evaluate --help" "$sim" evaluate --help
 expect "$out/stdout" "--replay-with" "evaluate --help does not list --replay-with"
 
 /usr/bin/python3 - "$src/sim/scenarios/paper-like.json" "$out/one-pass.json" <<'PY'
@@ -37,7 +37,7 @@ check 0 "replay without" "$bin/lfe-sim" replay --quiet --telemetry "$gen/telemet
 check 0 "replay with" "$bin/lfe-sim" replay --quiet --telemetry "$gen/telemetry/day-01.bin" --mission "$gen/mission.json" \
   --table "$gen/table-true.bin" --out "$out/with.csv"
 
-check 0 "evaluate" "$g" evaluate --scenario "$sc" --replay "$out/without.csv" --replay-with "$out/with.csv" --days 1 --out "$out/eval"
+check 0 "evaluate" "$sim" evaluate --scenario "$sc" --replay "$out/without.csv" --replay-with "$out/with.csv" --days 1 --out "$out/eval"
 expect "$out/stdout" "Manitoba" "the table lacks the scene's site"
 expect "$out/stdout" "^mean " "the table lacks the mean row"
 cp "$out/stdout" "$out/table.txt"
@@ -53,17 +53,17 @@ assert r["mean_before_m"] == s[0]["before_m"] and r["mean_after_m"] == s[0]["aft
 print(f"evaluate: before {s[0]['before_m']:.2f} m, after {s[0]['after_m']:.2f} m")
 PY
 
-check 1 "evaluate on a day without passes" "$g" evaluate --scenario "$sc" --replay "$out/without.csv" --days 2 --out "$out/e2"
+check 1 "evaluate on a day without passes" "$sim" evaluate --scenario "$sc" --replay "$out/without.csv" --days 2 --out "$out/e2"
 expect "$out/stderr" "no side-swing pass" "no pass: unclear error"
-check 1 "evaluate of a file that is not a replay" "$g" evaluate --scenario "$sc" --replay "$gen/manoeuvres.csv" --days 1 --out "$out/e3"
+check 1 "evaluate of a file that is not a replay" "$sim" evaluate --scenario "$sc" --replay "$gen/manoeuvres.csv" --days 1 --out "$out/e3"
 expect "$out/stderr" "manoeuvres.csv' is not a replay CSV" "non-replay input: the error does not name the file"
-check nz "evaluate of a missing replay" "$g" evaluate --scenario "$sc" --replay /nonexistent.csv --days 1 --out "$out/e4"
+check nz "evaluate of a missing replay" "$sim" evaluate --scenario "$sc" --replay /nonexistent.csv --days 1 --out "$out/e4"
 expect "$out/stderr" "nonexistent.csv" "missing replay: the error does not name the file"
-check 1 "evaluate of replays out of time order" "$g" evaluate --scenario "$sc" --replay "$out/without.csv" --replay "$out/without.csv" --days 1 --out "$out/e7"
+check 1 "evaluate of replays out of time order" "$sim" evaluate --scenario "$sc" --replay "$out/without.csv" --replay "$out/without.csv" --days 1 --out "$out/e7"
 expect "$out/stderr" "without.csv' row 2: epoch not after the previous one" "replays out of order: unclear error"
 # A replay that ends before the pass: the scene is reported as skipped, not evaluated.
 head -n 100 "$out/without.csv" >"$out/short.csv"
-check 0 "evaluate of a replay not covering the pass" "$g" evaluate --scenario "$sc" --replay "$out/short.csv" --days 1 --out "$out/e5"
+check 0 "evaluate of a replay not covering the pass" "$sim" evaluate --scenario "$sc" --replay "$out/short.csv" --days 1 --out "$out/e5"
 expect "$out/stdout" "skipped: board attitude" "uncovered pass: not reported as skipped"
 expect "$out/e5/evaluate.json" '"mean_before_m": null' "no scene evaluated: the mean is not null"
 

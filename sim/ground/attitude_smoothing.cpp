@@ -1,6 +1,8 @@
 #include "ground/attitude_smoothing.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include <Eigen/Dense>
@@ -23,6 +25,15 @@ Vec3 logMap(Quat q) {
 Quat orbitFrame(const CameraPose& p) { return nadirAttitude(p.r_antenna_gcrs_m, p.v_gcrs_m_s); }
 
 }  // namespace
+
+double smoothingWindow(double hold_s, double asked_s, bool off) {
+  const double w = off ? 0.0 : (asked_s >= 0.0 ? asked_s : std::max(hold_s - 2.0, 0.0));
+  if (w > hold_s) {
+    throw std::runtime_error("--smooth-window " + std::to_string(asked_s) + " s is longer than the side-swing hold (" +
+                             std::to_string(hold_s) + " s): the attitude is not smooth across the slew");
+  }
+  return w;
+}
 
 SmoothedAttitude::SmoothedAttitude(const PoseFunction& board, double t_c, const SmoothingOptions& o)
     : half_(0.5 * o.window_s), delta_c_(Quat::Identity()) {

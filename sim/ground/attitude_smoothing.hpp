@@ -40,6 +40,12 @@ class SmoothedAttitude {
   Vec3 rms_arcsec_ = Vec3::Zero();
 };
 
+// The smoothing window for a side-swing pass whose roll is held for hold_s: asked_s when given
+// (>= 0), else the hold less 1 s at each end (docs/design/positioning.md "Attitude smoothing");
+// 0 with off. Throws std::runtime_error when asked_s is longer than the hold: the attitude is not
+// smooth across the slew.
+double smoothingWindow(double hold_s, double asked_s, bool off);
+
 // A pose with position's antenna position and velocity (the precise orbit, the board pose's own
 // source) and the window's smoothed camera attitude (q_body_from_cam the identity, as boardPose).
 PoseFunction smoothedPose(const PoseFunction& board, PoseFunction position, double t_centre_gps_s,

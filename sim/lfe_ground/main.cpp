@@ -17,13 +17,13 @@
 #include <exception>
 #include <functional>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "ground/detect.hpp"
 #include "core/file_io.hpp"
@@ -31,10 +31,10 @@
 #include "ground/internal_fit.hpp"
 #include "core/mission.hpp"
 #include "core/model_file.hpp"
-#include "ground/internal_eval.hpp"
 #include "ground/attitude_inversion.hpp"
+#include "ground/attitude_smoothing.hpp"
 #include "ground/board_pose.hpp"
-#include "ground/evaluate.hpp"
+#include "ground/gracefo_import.hpp"
 #include "ground/external_fit.hpp"
 #include "ground/scenario.hpp"
 #include "core/geometry.hpp"
@@ -151,30 +151,6 @@ int show(const std::string& path) {
   return 0;
 }
 
-// evaluate-internal: a model against the simulator's truth (held-out days), as JSON on stdout.
-int evaluateInternal(const std::vector<std::string>& truth, const std::string& model_path) {
-  const lfe::CoefficientTable model = lfe::sim::loadModelFile(model_path);
-  const lfe::sim::InternalAssessment a = lfe::sim::assessInternal(truth, model);
-  nlohmann::json j;
-  j["epochs"] = a.epochs;
-  j["harmonics"] = model.harmonics;
-  for (const auto& m : a.modes) {
-    j["pairs"][m.mode] = {{"epochs", m.epochs}, {"before_rms_arcsec", m.before_rms_arcsec},
-                          {"after_rms_arcsec", m.after_rms_arcsec}, {"before_max_arcsec", m.before_max_arcsec},
-                          {"after_max_arcsec", m.after_max_arcsec}};
-    std::fprintf(stderr, "  %-3s %8llu epochs  before RMS %7.3f\"  max %7.3f\"   after RMS %6.3f\"  max %6.3f\"\n",
-                 m.mode.c_str(), static_cast<unsigned long long>(m.epochs), m.before_rms_arcsec, m.before_max_arcsec,
-                 m.after_rms_arcsec, m.after_max_arcsec);
-  }
-  j["mode_switches"] = a.switches;
-  j["mode_switch_jump_max_arcsec"] = {{"before", a.jump_max_before_arcsec}, {"after", a.jump_max_after_arcsec}};
-  j["mode_switch_jump_rms_arcsec"] = {{"before", a.jump_rms_before_arcsec}, {"after", a.jump_rms_after_arcsec}};
-  std::fprintf(stderr, "  mode switches %llu: jump max %.3f\" before, %.3f\" after\n",
-               static_cast<unsigned long long>(a.switches), a.jump_max_before_arcsec, a.jump_max_after_arcsec);
-  std::printf("%s\n", j.dump(2).c_str());
-  return 0;
-}
-
 // Progress on stderr for long inputs: one line per 10 % when stderr is not a terminal.
 std::function<void(double)> progressReporter(const char* what, bool quiet) {
   if (quiet) return {};
@@ -184,29 +160,6 @@ std::function<void(double)> progressReporter(const char* what, bool quiet) {
       next += 0.1;
     }
   };
-}
-
-// lfe-ground evaluate: positioning without control points over the scenario's passes on the given
-// days (docs/design/positioning.md): the table on stdout, DIR/evaluate.json.
-int evaluatePositioning(const std::string& scenario_path, const std::vector<std::string>& without,
-                        const std::vector<std::string>& with,
-                        const std::vector<int>& days, const std::string& out_dir,
-                        const lfe::sim::EvaluateOptions& options) {
-  const lfe::sim::ScenarioModel model(lfe::sim::loadScenario(scenario_path));
-  const lfe::sim::PoseFunction truth = lfe::sim::truthPose(model);
-  const lfe::sim::BoardAttitude att_without = lfe::sim::BoardAttitude::fromReplayCsvs(without);
-  const lfe::sim::BoardAttitude att_with = lfe::sim::BoardAttitude::fromReplayCsvs(with);
-  const auto passes = lfe::sim::scenePasses(model, days);
-  if (passes.empty()) throw std::runtime_error("no side-swing pass of '" + scenario_path + "' on the given days");
-  const lfe::sim::EvaluateResult r = lfe::sim::evaluatePositioning(
-      model, passes, lfe::sim::boardPose(att_without, truth),
-      with.empty() ? lfe::sim::PoseFunction() : lfe::sim::boardPose(att_with, truth), options);
-  lfe::sim::ensureDirectory(out_dir);
-  const std::string json_path = out_dir + "/evaluate.json";
-  std::ofstream(json_path) << lfe::sim::positioningJson(r, options);
-  std::fputs(lfe::sim::formatPositioningTable(r).c_str(), stdout);
-  std::printf("written: %s\n", json_path.c_str());
-  return 0;
 }
 
 lfe::sim::GroundSeriesOptions seriesOptions(const std::vector<std::string>& telemetry, const std::string& mission,
@@ -221,18 +174,6 @@ lfe::sim::GroundSeriesOptions seriesOptions(const std::vector<std::string>& tele
 
 // invert-attitude: camera attitude per window of each control-point file (seed eq. 5), then the
 // series internal (reference) datum -> camera (docs/design/external-fit.md).
-// The smoothing window of the ground's attitude processing: the hold less 1 s at each end by
-// default (docs/design/positioning.md "Attitude smoothing"); refused beyond the hold.
-double smoothingWindow(const lfe::sim::Scenario& sc, double asked_s, bool off) {
-  const double hold = sc.swing_hold_s;
-  const double w = off ? 0.0 : (asked_s >= 0.0 ? asked_s : std::max(hold - 2.0, 0.0));
-  if (w > hold) {
-    throw std::runtime_error("--smooth-window " + std::to_string(asked_s) + " s is longer than the side-swing hold (" +
-                             std::to_string(hold) + " s): the attitude is not smooth across the slew");
-  }
-  return w;
-}
-
 int invertAttitude(const std::string& scenario, double days, const std::vector<std::string>& gcp,
                    const std::vector<std::string>& replay, const std::vector<std::string>& truth,
                    const lfe::sim::InversionOptions& o, const std::string& out, const std::string& attitudes,
@@ -241,7 +182,7 @@ int invertAttitude(const std::string& scenario, double days, const std::vector<s
   lfe::sim::Scenario s = lfe::sim::loadScenario(scenario);
   if (days > 0.0) s.days = days;
   lfe::sim::SmoothingOptions so;
-  so.window_s = replay.empty() ? 0.0 : smoothingWindow(s, smooth_window_s, no_smooth);
+  so.window_s = replay.empty() ? 0.0 : lfe::sim::smoothingWindow(s.swing_hold_s, smooth_window_s, no_smooth);
   std::vector<lfe::sim::ControlPointFile> files;  // read first: a bad file fails before the large CSVs
   for (const std::string& path : gcp) files.push_back(lfe::sim::readControlPoints(path));
   const lfe::sim::ScenarioModel model(s);
@@ -328,7 +269,8 @@ int invertAttitude(const std::string& scenario, double days, const std::vector<s
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"lfe-ground: ground calibration tools (LFE detection, internal datum fit, coefficient tables, positioning evaluation)"};
+  CLI::App app{"lfe-ground: the ground segment's tools (import, LFE detection, internal and external datum fits, "
+               "attitude inversion, coefficient tables, the uplink TC stream)"};
   app.require_subcommand(1);
   auto* table = app.add_subcommand("table", "coefficient-table images (docs/icd/coefficient-table.md)");
   table->require_subcommand(1);
@@ -377,13 +319,6 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   up->add_option("--spacing", uo.spacing_s, "[s] between consecutive TCs")->capture_default_str()
       ->check(CLI::PositiveNumber);
-  auto* ev = app.add_subcommand("evaluate-internal", "assess an internal model against the simulator's truth "
-                                                     "(per mode before/after RMS, mode-switch jumps; JSON on stdout)");
-  std::vector<std::string> ev_truth;
-  std::string ev_model;
-  ev->add_option("--truth", ev_truth, "truth/day-NN.csv of lfe-sim generate (repeatable: the held-out days)")->required()->check(CLI::ExistingFile);
-  ev->add_option("--model", ev_model, "model file (lfe-model-1) to assess")->required()->check(CLI::ExistingFile);
-
   std::vector<std::string> telemetry;
   std::string mission;
   double rate_hz = 1.0;
@@ -414,6 +349,17 @@ int main(int argc, char** argv) {
   fi->add_option("--plots", f_plots, "directory for the series-and-fit figures, one per set");
   fi->add_option("--report", f_report, "JSON report (docs/icd/ground-products.md)");
   fi->add_flag("--quiet", quiet, "no progress on stderr");
+
+  auto* gf = app.add_subcommand("import-gracefo", "GRACE-FO Level-1 SCA1A/GNV1B/QSA1B -> telemetry.bin + "
+                                                 "mission.json (docs/design/gracefo-import.md)");
+  lfe::sim::gracefo::ImportOptions go;
+  std::string g_sat = "C";
+  gf->add_option("--data", go.data_dir, "directory of the RL04 ASCII products (one day)")->required()->check(CLI::ExistingDirectory);
+  gf->add_option("--satellite", g_sat, "C (GRACE-FO 1) or D (GRACE-FO 2)")->required()->check(CLI::IsMember({"C", "D"}));
+  gf->add_option("--out", go.out_dir, "output directory (created if missing)")->required();
+  gf->add_option("--time-offset", go.time_offset_s, "extra offset added to SCA1A times [s] (sensitivity checks)")->capture_default_str();
+  gf->add_option("--max-confid", go.max_confid, "sca_confid above this is sent invalid (255: no limit)")->check(CLI::Range(0, 255))->capture_default_str();
+  gf->add_flag("!--no-clock-correction", go.clock_correction, "take SCA1A OBC time as GPS time (no TIM1B/CLK1B)");
 
   auto* inv = app.add_subcommand("invert-attitude", "camera attitude from control points per window (seed eq. 5) "
                                                      "and the series reference datum -> camera");
@@ -454,29 +400,6 @@ int main(int argc, char** argv) {
   fx->add_option("--min-windows", xo.min_windows, "fewer usable windows: error")->check(CLI::Range(2, 1000000))->capture_default_str();
   fx->add_option("--report", x_report, "JSON report (docs/icd/ground-products.md)");
   fx->add_option("--plots", x_plots, "directory for the series-and-fit figure fit-Ext.png");
-
-  auto* pe = app.add_subcommand("evaluate", "positioning without control points per calibration pass, before/after "
-                                            "(seed Tables 1-2; docs/design/positioning.md)");
-  std::string pe_scenario, pe_out;
-  std::vector<std::string> pe_without, pe_with;
-  std::vector<int> pe_days;
-  lfe::sim::EvaluateOptions po;
-  bool pe_gps = false;
-  pe->add_option("--scenario", pe_scenario, "scenario file the recording was generated from")->required()->check(CLI::ExistingFile);
-  pe->add_option("--replay", pe_without, "replay CSV without the table (lfe-sim replay --out); repeatable, in time order (one per day)")->required()->check(CLI::ExistingFile);
-  pe->add_option("--replay-with", pe_with, "replay CSV with the table; repeatable, in time order")->check(CLI::ExistingFile);
-  pe->add_option("--days", pe_days, "scenario days whose passes are evaluated (1 = the first)")->required()->check(CLI::PositiveNumber);
-  pe->add_option("--out", pe_out, "output directory: evaluate.json")->required();
-  pe->add_option("--lines", po.grid.lines, "scene length in lines")->check(CLI::Range(2, 10000000))->capture_default_str();
-  pe->add_option("--grid", po.grid.grid_lines, "grid points per side (lines and samples)")->check(CLI::Range(2, 101))->capture_default_str();
-  double pe_window = -1.0;
-  bool pe_no_smooth = false;
-  pe->add_option("--smooth-window", pe_window, "[s] ground attitude smoothing window centred on each scene "
-                 "(default: the scenario's side-swing hold minus 2 s; 0: none)")->check(CLI::NonNegativeNumber);
-  pe->add_option("--smooth-degree", po.smoothing.degree, "polynomial degree per axis of the smoothing")
-      ->check(CLI::Range(0, 5))->capture_default_str();
-  pe->add_flag("--no-smooth", pe_no_smooth, "project with the board's attitude line by line (window 0)");
-  pe->add_flag("--gps-noise", pe_gps, "add a GPS position error per scene, N(0, the scenario's gps sigma) per axis");
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -538,22 +461,16 @@ int main(int argc, char** argv) {
                   up_out.c_str());
       return 0;
     }
+    if (gf->parsed()) {
+      go.satellite = g_sat[0];
+      std::cout << lfe::sim::gracefo::formatImportSummary(go, lfe::sim::gracefo::importGracefo(go));
+      return 0;
+    }
     if (fd->parsed()) return fromDump(fd_tm, fd_table_id, fd_inactive, fd_out);
     if (b->parsed()) return build(internal, external, table_id, from, until, created, out);
     if (s->parsed()) return show(path);
-    if (ev->parsed()) return evaluateInternal(ev_truth, ev_model);
     if (inv->parsed()) return invertAttitude(i_scenario, i_days, i_gcp, i_replay, i_truth, io, i_out, i_att, i_window, i_no_smooth);
 
-    if (pe->parsed()) {
-      po.grid.grid_samples = po.grid.grid_lines;
-      po.smoothing.window_s = smoothingWindow(lfe::sim::loadScenario(pe_scenario), pe_window, pe_no_smooth);
-      if (pe_gps) {
-        const lfe::sim::Scenario sc = lfe::sim::loadScenario(pe_scenario);
-        po.gps_sigma_m = sc.gps_sigma_position_m;
-        po.seed = sc.seed;
-      }
-      return evaluatePositioning(pe_scenario, pe_without, pe_with, pe_days, pe_out, po);
-    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lfe-ground: error: %s\n", e.what());
     return 1;

@@ -1,11 +1,13 @@
-// lfe-sim: scenario writing, replay of recorded telemetry through the on-board code, comparison
-// against truth. `lfe-sim --help`, `lfe-sim <command> --help`.
+// lfe-sim: the world and the spacecraft: scenario writing, replay of recorded telemetry through the
+// on-board code, and verification against the simulator's truth (compare, evaluate-internal,
+// evaluate). `lfe-sim --help`, `lfe-sim <command> --help`.
 #include <cstdio>
 #include <exception>
 #include <fstream>
 #include <functional>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -15,8 +17,14 @@
 #include "core/replay.hpp"
 #include "core/simple_scenario.hpp"
 #if LFE_WITH_GROUND
+#include "core/file_io.hpp"
+#include "core/model_file.hpp"
+#include "ground/attitude_smoothing.hpp"
+#include "ground/board_pose.hpp"
+#include "ground/evaluate.hpp"
 #include "ground/generate.hpp"
-#include "ground/gracefo_import.hpp"
+#include "ground/internal_eval.hpp"
+#include "ground/scenario.hpp"
 #endif
 
 namespace {
@@ -114,6 +122,53 @@ int runGenerate(const std::string& path, const std::string& out_dir, double days
               sum.gcp_passes > 0 ? (", gcp/<site>-pNNN.csv (" + std::to_string(sum.gcp_passes) + " passes)").c_str() : "");
   return 0;
 }
+
+// evaluate-internal: a model against the simulator's truth (held-out days), as JSON on stdout.
+int evaluateInternal(const std::vector<std::string>& truth, const std::string& model_path) {
+  const lfe::CoefficientTable model = lfe::sim::loadModelFile(model_path);
+  const lfe::sim::InternalAssessment a = lfe::sim::assessInternal(truth, model);
+  nlohmann::json j;
+  j["epochs"] = a.epochs;
+  j["harmonics"] = model.harmonics;
+  for (const auto& m : a.modes) {
+    j["pairs"][m.mode] = {{"epochs", m.epochs}, {"before_rms_arcsec", m.before_rms_arcsec},
+                          {"after_rms_arcsec", m.after_rms_arcsec}, {"before_max_arcsec", m.before_max_arcsec},
+                          {"after_max_arcsec", m.after_max_arcsec}};
+    std::fprintf(stderr, "  %-3s %8llu epochs  before RMS %7.3f\"  max %7.3f\"   after RMS %6.3f\"  max %6.3f\"\n",
+                 m.mode.c_str(), static_cast<unsigned long long>(m.epochs), m.before_rms_arcsec, m.before_max_arcsec,
+                 m.after_rms_arcsec, m.after_max_arcsec);
+  }
+  j["mode_switches"] = a.switches;
+  j["mode_switch_jump_max_arcsec"] = {{"before", a.jump_max_before_arcsec}, {"after", a.jump_max_after_arcsec}};
+  j["mode_switch_jump_rms_arcsec"] = {{"before", a.jump_rms_before_arcsec}, {"after", a.jump_rms_after_arcsec}};
+  std::fprintf(stderr, "  mode switches %llu: jump max %.3f\" before, %.3f\" after\n",
+               static_cast<unsigned long long>(a.switches), a.jump_max_before_arcsec, a.jump_max_after_arcsec);
+  std::printf("%s\n", j.dump(2).c_str());
+  return 0;
+}
+
+// evaluate: positioning without control points over the scenario's passes on the given
+// days (docs/design/positioning.md): the table on stdout, DIR/evaluate.json.
+int evaluatePositioning(const std::string& scenario_path, const std::vector<std::string>& without,
+                        const std::vector<std::string>& with,
+                        const std::vector<int>& days, const std::string& out_dir,
+                        const lfe::sim::EvaluateOptions& options) {
+  const lfe::sim::ScenarioModel model(lfe::sim::loadScenario(scenario_path));
+  const lfe::sim::PoseFunction truth = lfe::sim::truthPose(model);
+  const lfe::sim::BoardAttitude att_without = lfe::sim::BoardAttitude::fromReplayCsvs(without);
+  const lfe::sim::BoardAttitude att_with = lfe::sim::BoardAttitude::fromReplayCsvs(with);
+  const auto passes = lfe::sim::scenePasses(model, days);
+  if (passes.empty()) throw std::runtime_error("no side-swing pass of '" + scenario_path + "' on the given days");
+  const lfe::sim::EvaluateResult r = lfe::sim::evaluatePositioning(
+      model, passes, lfe::sim::boardPose(att_without, truth),
+      with.empty() ? lfe::sim::PoseFunction() : lfe::sim::boardPose(att_with, truth), options);
+  lfe::sim::ensureDirectory(out_dir);
+  const std::string json_path = out_dir + "/evaluate.json";
+  std::ofstream(json_path) << lfe::sim::positioningJson(r, options);
+  std::fputs(lfe::sim::formatPositioningTable(r).c_str(), stdout);
+  std::printf("written: %s\n", json_path.c_str());
+  return 0;
+}
 #endif
 
 }  // namespace
@@ -179,16 +234,35 @@ int main(int argc, char** argv) {
   generate->add_option("--seed", g_seed, "override the scenario's seed")->check(CLI::NonNegativeNumber);
   generate->add_flag("--quiet", g_quiet, "no progress on stderr");
 
-  auto* gf = app.add_subcommand("import-gracefo", "GRACE-FO Level-1 SCA1A/GNV1B/QSA1B -> telemetry.bin + "
-                                                 "mission.json (docs/design/gracefo-import.md)");
-  lfe::sim::gracefo::ImportOptions go;
-  std::string g_sat = "C";
-  gf->add_option("--data", go.data_dir, "directory of the RL04 ASCII products (one day)")->required()->check(CLI::ExistingDirectory);
-  gf->add_option("--satellite", g_sat, "C (GRACE-FO 1) or D (GRACE-FO 2)")->required()->check(CLI::IsMember({"C", "D"}));
-  gf->add_option("--out", go.out_dir, "output directory (created if missing)")->required();
-  gf->add_option("--time-offset", go.time_offset_s, "extra offset added to SCA1A times [s] (sensitivity checks)")->capture_default_str();
-  gf->add_option("--max-confid", go.max_confid, "sca_confid above this is sent invalid (255: no limit)")->check(CLI::Range(0, 255))->capture_default_str();
-  gf->add_flag("!--no-clock-correction", go.clock_correction, "take SCA1A OBC time as GPS time (no TIM1B/CLK1B)");
+  auto* ev = app.add_subcommand("evaluate-internal", "assess an internal model against the simulator's truth "
+                                                     "(per mode before/after RMS, mode-switch jumps; JSON on stdout)");
+  std::vector<std::string> ev_truth;
+  std::string ev_model;
+  ev->add_option("--truth", ev_truth, "truth/day-NN.csv of lfe-sim generate (repeatable: the held-out days)")->required()->check(CLI::ExistingFile);
+  ev->add_option("--model", ev_model, "model file (lfe-model-1) to assess")->required()->check(CLI::ExistingFile);
+
+  auto* pe = app.add_subcommand("evaluate", "positioning without control points per calibration pass, before/after "
+                                            "(seed Tables 1-2; docs/design/positioning.md)");
+  std::string pe_scenario, pe_out;
+  std::vector<std::string> pe_without, pe_with;
+  std::vector<int> pe_days;
+  lfe::sim::EvaluateOptions po;
+  bool pe_gps = false;
+  pe->add_option("--scenario", pe_scenario, "scenario file the recording was generated from")->required()->check(CLI::ExistingFile);
+  pe->add_option("--replay", pe_without, "replay CSV without the table (lfe-sim replay --out); repeatable, in time order (one per day)")->required()->check(CLI::ExistingFile);
+  pe->add_option("--replay-with", pe_with, "replay CSV with the table; repeatable, in time order")->check(CLI::ExistingFile);
+  pe->add_option("--days", pe_days, "scenario days whose passes are evaluated (1 = the first)")->required()->check(CLI::PositiveNumber);
+  pe->add_option("--out", pe_out, "output directory: evaluate.json")->required();
+  pe->add_option("--lines", po.grid.lines, "scene length in lines")->check(CLI::Range(2, 10000000))->capture_default_str();
+  pe->add_option("--grid", po.grid.grid_lines, "grid points per side (lines and samples)")->check(CLI::Range(2, 101))->capture_default_str();
+  double pe_window = -1.0;
+  bool pe_no_smooth = false;
+  pe->add_option("--smooth-window", pe_window, "[s] ground attitude smoothing window centred on each scene "
+                 "(default: the scenario's side-swing hold minus 2 s; 0: none)")->check(CLI::NonNegativeNumber);
+  pe->add_option("--smooth-degree", po.smoothing.degree, "polynomial degree per axis of the smoothing")
+      ->check(CLI::Range(0, 5))->capture_default_str();
+  pe->add_flag("--no-smooth", pe_no_smooth, "project with the board's attitude line by line (window 0)");
+  pe->add_flag("--gps-noise", pe_gps, "add a GPS position error per scene, N(0, the scenario's gps sigma) per axis");
 #endif
 
   CLI11_PARSE(app, argc, argv);
@@ -213,11 +287,17 @@ int main(int argc, char** argv) {
       return 0;
     }
 #if LFE_WITH_GROUND
-    if (gf->parsed()) {
-      go.satellite = g_sat[0];
-      std::cout << lfe::sim::gracefo::formatImportSummary(go, lfe::sim::gracefo::importGracefo(go));
-      return 0;
+    if (pe->parsed()) {
+      po.grid.grid_samples = po.grid.grid_lines;
+      po.smoothing.window_s = lfe::sim::smoothingWindow(lfe::sim::loadScenario(pe_scenario).swing_hold_s, pe_window, pe_no_smooth);
+      if (pe_gps) {
+        const lfe::sim::Scenario sc = lfe::sim::loadScenario(pe_scenario);
+        po.gps_sigma_m = sc.gps_sigma_position_m;
+        po.seed = sc.seed;
+      }
+      return evaluatePositioning(pe_scenario, pe_without, pe_with, pe_days, pe_out, po);
     }
+    if (ev->parsed()) return evaluateInternal(ev_truth, ev_model);
 #endif
     if (compare->parsed()) {
       const auto r = lfe::sim::compareToTruth(c_truth, c_replay, c_reference);

@@ -6,7 +6,7 @@
 #   (5, 6, 8, 9, 10: every one of the nine sites) without and with the full table -> report: every
 #   mode's datum against the reference datum (truth), mode-switch jumps, the board's
 #   reference-datum attitude against truth, positioning of the held-out scenes before/after
-#   (lfe-ground evaluate) -> the full table uplinked mid-pass.
+#   (lfe-sim evaluate) -> the full table uplinked mid-pass.
 # Writes build/demo/report.json and the plots into build/demo/.
 set -euo pipefail
 build=${1:-build/host}
@@ -97,14 +97,14 @@ for name in without internal; do
   "$bin/lfe-sim" compare --reference --truth "$day_truth" --replay "$out/replay-$name-$hd.csv" --json >"$out/replay-$name.error.json"
 done
 cp "$out/replay-internal.error.json" "$out/replay-with.error.json"
-"$bin/lfe-ground" evaluate-internal "${truths[@]}" --model "$out/model-internal.json" \
+"$bin/lfe-sim" evaluate-internal "${truths[@]}" --model "$out/model-internal.json" \
   >"$out/internal-eval.json" 2> >(sed 's/^/   /' >&2)
 wait
 stamp
-echo "   lfe-ground evaluate: positioning of the held-out scenes (ground attitude smoothing, default window)"
-"$bin/lfe-ground" evaluate --scenario "$scenario" "${ev_without[@]}" "${ev_with[@]}" --days "${held_days[@]}" \
+echo "   lfe-sim evaluate: positioning of the held-out scenes (ground attitude smoothing, default window)"
+"$bin/lfe-sim" evaluate --scenario "$scenario" "${ev_without[@]}" "${ev_with[@]}" --days "${held_days[@]}" \
   --no-smooth --out "$out/evaluate-unsmoothed" >"$out/evaluate-unsmoothed.txt" &
-"$bin/lfe-ground" evaluate --scenario "$scenario" "${ev_without[@]}" "${ev_with[@]}" --days "${held_days[@]}" \
+"$bin/lfe-sim" evaluate --scenario "$scenario" "${ev_without[@]}" "${ev_with[@]}" --days "${held_days[@]}" \
   --out "$out/evaluate" | sed 's/^/   /'
 wait
 tail -1 "$out/evaluate-unsmoothed.txt" | sed 's/^/   unsmoothed (--no-smooth): /'
