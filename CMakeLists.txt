@@ -3,7 +3,7 @@ project(lfe VERSION 0.1.0 LANGUAGES CXX)
 
 # The on-board component (fsw/, hal/) is always built. Host tools and tests need
 # host libraries (CLI11, nlohmann-json, CppUTest); cross builds switch them off.
-option(LFE_BUILD_HOST "Build host tools (sim/) and benchmarks" ON)
+option(LFE_BUILD_HOST "Build the host tools (ground/, sim/) and benchmarks" ON)
 option(LFE_BUILD_TESTS "Build the CppUTest runners and checks (needs CppUTest for this target)" ON)
 # Platform settings of a cross target (flags, not compilers): toolchain/platform/<name>.cmake.
 set(LFE_PLATFORM "" CACHE STRING "Target platform file in toolchain/platform (empty: host)")
@@ -36,6 +36,7 @@ add_subdirectory(fsw)
 add_subdirectory(hal)
 
 if(LFE_BUILD_HOST)
+  add_subdirectory(ground)  # the ground segment; sim/ builds on it
   add_subdirectory(sim)
 endif()
 if(LFE_BUILD_TESTS)

@@ -1,37 +1,37 @@
-# Host tools. Host rules: exceptions, heap and the standard library are fine here.
-# lfe_sim_core: the host-side library the tools and the tests share.
+# The simulator (docs/architecture.md, "Folders"): the world and the spacecraft, and verification
+# against the simulator's truth. Host rules: exceptions, heap and the standard library are fine
+# here. Builds on ground/ (the files, the replay, the camera), never the other way round.
+#
+# lfe_sim_core: the part that also builds for the flight targets (lfe-sim replay, simple and
+# compare run there under qemu): the simple scenario, the truth's datum conversions, compare.
 file(GLOB LFE_SIM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 lfe_static_library(lfe_sim_core ${LFE_SIM_CORE_SOURCES})
 target_include_directories(lfe_sim_core ${LFE_SCOPE} ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lfe_sim_core ${LFE_SCOPE} lfe_hal_host lfe_hal lfe_fsw)
+target_link_libraries(lfe_sim_core ${LFE_SCOPE} lfe_ground_core)
 if(LFE_SCOPE STREQUAL "PUBLIC")
   target_compile_options(lfe_sim_core PRIVATE -Wall -Wextra -Werror)
 endif()
 
-# lfe_sim_ground: the ground chain and the realistic simulator (ERFA, plotting, files by the
-# gigabyte): host only. On a flight target (LFE_PLATFORM set) lfe-sim keeps replay, simple and
-# compare, the V&V engineer's part, and lfe-ground is not built.
-set(LFE_WITH_GROUND OFF)
+# lfe_sim_host: the realistic simulator (world/: scenario, orbit, deformation, generate, the
+# calibration field) and the evaluations against truth (verify/): host only. On a flight target
+# (LFE_PLATFORM set) lfe-sim keeps replay, simple and compare, the V&V engineer's part.
+set(LFE_SIM_HOST OFF)
 if(NOT LFE_PLATFORM)
-  set(LFE_WITH_GROUND ON)
-  find_package(PkgConfig REQUIRED)
-  pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)
-  file(GLOB LFE_SIM_GROUND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ground/*.cpp)
-  add_library(lfe_sim_ground STATIC ${LFE_SIM_GROUND_SOURCES})
-  target_include_directories(lfe_sim_ground PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(lfe_sim_ground PUBLIC lfe_sim_core PkgConfig::ERFA)
-  target_compile_options(lfe_sim_ground PRIVATE -Wall -Wextra -Werror)
-  # The plotting script the ground tools call (sim/ground/plot.cpp; $LFE_PLOT_SCRIPT overrides).
-  target_compile_definitions(lfe_sim_ground PRIVATE
-    LFE_PLOT_SCRIPT_DEFAULT="${PROJECT_SOURCE_DIR}/sim/scripts/lfe_plot.py")
+  set(LFE_SIM_HOST ON)
+  file(GLOB LFE_SIM_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/world/*.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/verify/*.cpp)
+  add_library(lfe_sim_host STATIC ${LFE_SIM_HOST_SOURCES})
+  target_include_directories(lfe_sim_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(lfe_sim_host PUBLIC lfe_sim_core lfe_ground_host)
+  target_compile_options(lfe_sim_host PRIVATE -Wall -Wextra -Werror)
 endif()
 
 add_executable(lfe-sim lfe_sim/main.cpp ${LFE_TARGET_STARTUP})
 target_link_libraries(lfe-sim PRIVATE lfe_sim_core)
 target_compile_options(lfe-sim PRIVATE -Wall -Wextra -Werror)
-if(LFE_WITH_GROUND)
-  target_link_libraries(lfe-sim PRIVATE lfe_sim_ground)
-  target_compile_definitions(lfe-sim PRIVATE LFE_WITH_GROUND=1)
+if(LFE_SIM_HOST)
+  target_link_libraries(lfe-sim PRIVATE lfe_sim_host)
+  target_compile_definitions(lfe-sim PRIVATE LFE_SIM_HOST=1)
 endif()
 
 add_executable(lfe-bench bench/lfe_bench.cpp ${LFE_TARGET_STARTUP})
@@ -49,9 +49,9 @@ if(NOT LFE_PLATFORM)
   target_compile_options(lfe-faults PRIVATE -Wall -Wextra -Werror)
 endif()
 
-if(LFE_WITH_GROUND)
+if(LFE_SIM_HOST)
   add_executable(lfe-ground lfe_ground/main.cpp)
-  target_link_libraries(lfe-ground PRIVATE lfe_sim_ground)
+  target_link_libraries(lfe-ground PRIVATE lfe_sim_host lfe_ground_host)
   target_compile_options(lfe-ground PRIVATE -Wall -Wextra -Werror)
 endif()
 

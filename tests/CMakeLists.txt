@@ -15,7 +15,7 @@ else()
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(CPPUTEST REQUIRED IMPORTED_TARGET cpputest)
   set(LFE_CPPUTEST PkgConfig::CPPUTEST)
-  set(LFE_TEST_AREAS fsw hal sim)
+  set(LFE_TEST_AREAS fsw hal ground sim)
   set(LFE_TEST_HOST_ONLY "")
 endif()
 
@@ -46,7 +46,8 @@ function(lfe_add_runner area unit)
   if(LFE_CPPUTEST_PREFIX)
     target_link_libraries(${target} PRIVATE lfe_hal lfe_fsw ${LFE_CPPUTEST})
   else()
-    target_link_libraries(${target} PRIVATE lfe_sim_ground lfe_sim_core lfe_hal_host lfe_hal lfe_fsw ${LFE_CPPUTEST})
+    target_link_libraries(${target} PRIVATE lfe_sim_host lfe_sim_core lfe_ground_host lfe_ground_core lfe_hal_host
+                                            lfe_hal lfe_fsw ${LFE_CPPUTEST})
   endif()
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
   target_compile_definitions(${target} PRIVATE

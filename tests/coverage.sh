@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # coverage.sh BUILD_DIR: line and branch coverage of fsw/ and hal/ (hal/host included; tests/,
-# sim/ and third-party headers excluded) over the whole test suite, from a GCC --coverage -O0
+# ground/, sim/ and third-party headers excluded) over the whole test suite, from a GCC --coverage -O0
 # build (preset coverage). Writes BUILD_DIR/summary.json (gcovr's JSON summary: line_percent,
 # branch_percent, per file), BUILD_DIR/index.html (+ one page per file), BUILD_DIR/coverage.txt.
 # What is counted: the objects of the libraries (lfe_fsw, lfe_hal, lfe_hal_host), i.e. the code

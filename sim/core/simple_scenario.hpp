@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "common/eigen.hpp"
-#include "core/mission.hpp"
+#include "io/mission.hpp"
 #include "table/table.hpp"
 
 namespace lfe::sim {

@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "attitude/attitude.hpp"
-#include "core/geometry.hpp"
+#include "geometry/geometry.hpp"
 #include "math/rotation.hpp"
 
 namespace lfe::sim {

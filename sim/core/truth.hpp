@@ -5,7 +5,7 @@
 #include <functional>
 
 #include "common/eigen.hpp"
-#include "core/mission.hpp"
+#include "io/mission.hpp"
 #include "table/table.hpp"
 
 namespace lfe::sim {

@@ -1,6 +1,6 @@
 // Fault campaign (docs/design/faults.md, FLT-xxx): one recorded scenario, each fault applied as a
 // transformation of the packet stream, the TC stream or the store file, run through the replay of
-// the on-board code (sim/core/replay: RecordedStream -> CycleRunner -> Compensator, TableService,
+// the on-board code (ground/replay: RecordedStream -> CycleRunner -> Compensator, TableService,
 // TableStore over a FileNvStore), and scored against the nominal run of the same recording:
 // packet accounting, outputs more than 1" off the nominal without a flag that says so, recovery
 // time. Host code (standard library, exceptions).

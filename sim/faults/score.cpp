@@ -5,7 +5,7 @@
 #include <unordered_map>
 
 #include "codec/space_packet.hpp"
-#include "core/replay.hpp"
+#include "replay/replay.hpp"
 #include "faults/campaign.hpp"
 #include "math/rotation.hpp"
 

@@ -25,19 +25,19 @@
 
 #include <CLI/CLI.hpp>
 
-#include "ground/detect.hpp"
-#include "core/file_io.hpp"
-#include "core/uplink.hpp"
-#include "ground/internal_fit.hpp"
-#include "core/mission.hpp"
-#include "core/model_file.hpp"
-#include "ground/attitude_inversion.hpp"
-#include "ground/attitude_smoothing.hpp"
-#include "ground/board_pose.hpp"
-#include "ground/gracefo_import.hpp"
-#include "ground/external_fit.hpp"
-#include "ground/scenario.hpp"
-#include "core/geometry.hpp"
+#include "series/detect.hpp"
+#include "io/file_io.hpp"
+#include "commanding/uplink.hpp"
+#include "fit/internal_fit.hpp"
+#include "io/mission.hpp"
+#include "io/model_file.hpp"
+#include "inversion/attitude_inversion.hpp"
+#include "inversion/attitude_smoothing.hpp"
+#include "inversion/board_pose.hpp"
+#include "import/gracefo_import.hpp"
+#include "fit/external_fit.hpp"
+#include "world/scenario.hpp"
+#include "geometry/geometry.hpp"
 #include "table/table.hpp"
 
 namespace {

@@ -13,18 +13,18 @@
 #include <nlohmann/json.hpp>
 
 #include "core/compare.hpp"
-#include "core/mission.hpp"
-#include "core/replay.hpp"
+#include "io/mission.hpp"
+#include "replay/replay.hpp"
 #include "core/simple_scenario.hpp"
-#if LFE_WITH_GROUND
-#include "core/file_io.hpp"
-#include "core/model_file.hpp"
-#include "ground/attitude_smoothing.hpp"
-#include "ground/board_pose.hpp"
-#include "ground/evaluate.hpp"
-#include "ground/generate.hpp"
-#include "ground/internal_eval.hpp"
-#include "ground/scenario.hpp"
+#if LFE_SIM_HOST
+#include "io/file_io.hpp"
+#include "io/model_file.hpp"
+#include "inversion/attitude_smoothing.hpp"
+#include "inversion/board_pose.hpp"
+#include "verify/evaluate.hpp"
+#include "world/generate.hpp"
+#include "verify/internal_eval.hpp"
+#include "world/scenario.hpp"
 #endif
 
 namespace {
@@ -50,7 +50,7 @@ int runSimple(const std::string& out_dir, double duration_s, double start_s, uin
   return 0;
 }
 
-#if LFE_WITH_GROUND
+#if LFE_SIM_HOST
 int runGenerate(const std::string& path, const std::string& out_dir, double days, int64_t seed, bool quiet) {
   lfe::sim::Scenario s = lfe::sim::loadScenario(path);
   if (days > 0.0) s.days = days;
@@ -221,7 +221,7 @@ int main(int argc, char** argv) {
   compare->add_flag("--reference", c_reference, "compare with the true reference datum (q_cam D(Ext), lfe-sim "
                                                 "generate's truth) instead of the camera: for internal-only tables");
 
-#if LFE_WITH_GROUND
+#if LFE_SIM_HOST
   auto* generate = app.add_subcommand("generate", "write days of realistic recorded telemetry with truth "
                                                   "from a scenario file (sim/scenarios/*.json)");
   std::string g_scenario, g_out;
@@ -267,7 +267,7 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   try {
-#if LFE_WITH_GROUND
+#if LFE_SIM_HOST
     if (generate->parsed()) return runGenerate(g_scenario, g_out, g_days, g_seed, g_quiet);
 #endif
     if (simple->parsed()) {
@@ -286,7 +286,7 @@ int main(int argc, char** argv) {
       std::cerr << lfe::sim::formatSummary(sum);
       return 0;
     }
-#if LFE_WITH_GROUND
+#if LFE_SIM_HOST
     if (pe->parsed()) {
       po.grid.grid_samples = po.grid.grid_lines;
       po.smoothing.window_s = lfe::sim::smoothingWindow(lfe::sim::loadScenario(pe_scenario).swing_hold_s, pe_window, pe_no_smooth);

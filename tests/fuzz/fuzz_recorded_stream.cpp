@@ -100,7 +100,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   Port gps{true};
   double horizon = 0.0;
   if (s.firstTime(horizon)) {
-    // The replay's loop (sim/core: epochs of 0.1 s, jump at a gap), bounded for the fuzzer.
+    // The replay's loop (ground/replay: epochs of 0.1 s, jump at a gap), bounded for the fuzzer.
     for (int step = 0; step < 64 && !s.exhausted(); ++step) {
       s.setHorizon(horizon);
       drain(s, star, file);

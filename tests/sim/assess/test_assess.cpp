@@ -6,7 +6,7 @@
 #include <fstream>
 #include <string>
 
-#include "ground/internal_eval.hpp"
+#include "verify/internal_eval.hpp"
 
 // CppUTest last: its leak-detection macros redefine new for what follows.
 #include <CppUTest/TestHarness.h>

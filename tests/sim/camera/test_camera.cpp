@@ -14,10 +14,10 @@
 #include <erfam.h>
 #include <unistd.h>
 
-#include "core/geometry.hpp"
-#include "ground/camera.hpp"
-#include "ground/frames.hpp"
-#include "ground/scenario.hpp"
+#include "geometry/geometry.hpp"
+#include "geometry/camera.hpp"
+#include "geometry/frames.hpp"
+#include "world/scenario.hpp"
 
 // CppUTest last: its leak-detection macros redefine new for what follows.
 #include <CppUTest/TestHarness.h>

@@ -10,7 +10,7 @@
 
 #include "attitude/attitude.hpp"
 #include "core/compare.hpp"
-#include "core/replay.hpp"
+#include "replay/replay.hpp"
 #include "core/simple_scenario.hpp"
 #include "math/rotation.hpp"
 

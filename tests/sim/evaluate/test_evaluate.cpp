@@ -13,13 +13,13 @@
 #include <unistd.h>
 
 #include "common/types.hpp"
-#include "core/geometry.hpp"
-#include "core/replay.hpp"
-#include "ground/board_pose.hpp"
-#include "ground/evaluate.hpp"
-#include "ground/gcp.hpp"
-#include "ground/scenario.hpp"
-#include "ground/gcp.hpp"
+#include "geometry/geometry.hpp"
+#include "replay/replay.hpp"
+#include "inversion/board_pose.hpp"
+#include "verify/evaluate.hpp"
+#include "world/calibration_field.hpp"
+#include "world/scenario.hpp"
+#include "world/calibration_field.hpp"
 #include "math/rotation.hpp"
 
 // CppUTest last: its leak-detection macros redefine new for what follows.
@@ -276,7 +276,7 @@ TEST(Evaluate, BoardPoseRefusesInvalidRowsAndGaps) {
   std::remove(path);
 }
 
-// POS-006: the evaluation's ground is the control points' ground (ground/gcp.hpp siteTerrain, one
+// POS-006: the evaluation's ground is the control points' ground (world/calibration_field.hpp siteTerrain, one
 // definition): deterministic, the site's height within the relief amplitude.
 TEST(Evaluate, SiteTerrainIsDeterministicAndGentle) {
   const lfe::sim::Site site{"Lhasa", 29.65, 91.1, 3650.0, {}};

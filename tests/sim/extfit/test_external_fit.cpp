@@ -1,11 +1,11 @@
-// lfe-ground fit-external's fit (sim/ground/external_fit): docs/design/external-fit.md XFT-xxx.
+// lfe-ground fit-external's fit (ground/fit/external_fit): docs/design/external-fit.md XFT-xxx.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <random>
 #include <string>
 
-#include "ground/external_fit.hpp"
+#include "fit/external_fit.hpp"
 
 #include "CppUTest/TestHarness.h"
 

@@ -1,11 +1,11 @@
-// Ground Fourier fit (sim/core/fourier_fit; seed eq. 2-3). Expected values: the coefficients the
+// Ground Fourier fit (ground/fit/fourier_fit; seed eq. 2-3). Expected values: the coefficients the
 // data were made from, and the textbook standard error sigma * sqrt(2 / n) of a harmonic
 // coefficient for uniformly covered phase (sigma * sqrt(1 / n) for a0).
 #include <cmath>
 #include <random>
 #include <vector>
 
-#include "core/fourier_fit.hpp"
+#include "fit/fourier_fit.hpp"
 
 // CppUTest last: its leak-detection macros redefine new for what follows.
 #include <CppUTest/TestHarness.h>

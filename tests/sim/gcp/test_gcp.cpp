@@ -12,11 +12,11 @@
 
 #include <unistd.h>
 
-#include "core/geometry.hpp"
-#include "ground/attitude_inversion.hpp"
-#include "ground/gcp.hpp"
-#include "ground/generate.hpp"
-#include "ground/scenario.hpp"
+#include "geometry/geometry.hpp"
+#include "inversion/attitude_inversion.hpp"
+#include "world/calibration_field.hpp"
+#include "world/generate.hpp"
+#include "world/scenario.hpp"
 #include "math/rotation.hpp"
 #include "support/files.hpp"
 

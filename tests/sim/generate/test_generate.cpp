@@ -15,10 +15,10 @@
 #include <erfa.h>
 
 #include "codec/packets.hpp"
-#include "core/geometry.hpp"
-#include "ground/frames.hpp"
-#include "ground/generate.hpp"
-#include "ground/scenario.hpp"
+#include "geometry/geometry.hpp"
+#include "geometry/frames.hpp"
+#include "world/generate.hpp"
+#include "world/scenario.hpp"
 #include "math/rotation.hpp"
 #include "phase/phase.hpp"
 #include "support/files.hpp"

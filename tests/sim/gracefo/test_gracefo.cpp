@@ -13,10 +13,10 @@
 #include "attitude/attitude.hpp"
 #include "codec/packets.hpp"
 #include "codec/space_packet.hpp"
-#include "core/file_io.hpp"
-#include "ground/gracefo_import.hpp"
-#include "core/mission.hpp"
-#include "core/replay.hpp"
+#include "io/file_io.hpp"
+#include "import/gracefo_import.hpp"
+#include "io/mission.hpp"
+#include "replay/replay.hpp"
 #include "math/rotation.hpp"
 
 // CppUTest last: its leak-detection macros redefine new for what follows.

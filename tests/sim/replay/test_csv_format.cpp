@@ -1,4 +1,4 @@
-// Replay CSV rows (sim/core/replay.hpp): the printf-free formatter writes exactly what the printf
+// Replay CSV rows (ground/replay/replay.hpp): the printf-free formatter writes exactly what the printf
 // formats it replaced write ("%.6f" time, "%.17g" values, "%016" PRIx64 bit patterns, "%u",
 // "0x%04x"), so a decimal or hex replay CSV does not change with it (GLD-001 checks the hex one on
 // the golden recording; this checks both on values the recording never holds).
@@ -10,7 +10,7 @@
 #include <random>
 #include <string>
 
-#include "core/replay.hpp"
+#include "replay/replay.hpp"
 #include "model/fourier.hpp"
 
 // CppUTest last: its leak-detection macros redefine new for what follows.

@@ -1,12 +1,12 @@
-// Ground attitude smoothing (sim/ground/attitude_smoothing): docs/design/positioning.md POS-009..010.
+// Ground attitude smoothing (ground/inversion/attitude_smoothing): docs/design/positioning.md POS-009..010.
 #include <cmath>
 #include <cstdio>
 #include <random>
 #include <vector>
 
-#include "core/geometry.hpp"
-#include "ground/attitude_smoothing.hpp"
-#include "ground/board_pose.hpp"
+#include "geometry/geometry.hpp"
+#include "inversion/attitude_smoothing.hpp"
+#include "inversion/board_pose.hpp"
 
 #include "CppUTest/TestHarness.h"
 
