@@ -32,4 +32,8 @@ if(NOT LFE_PLATFORM)
   # The plotting script the ground tools call (plot/plot.cpp; $LFE_PLOT_SCRIPT overrides).
   target_compile_definitions(lfe_ground_host PRIVATE
     LFE_PLOT_SCRIPT_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/plot/lfe_plot.py")
+
+  add_executable(lfe-ground lfe_ground/main.cpp)
+  target_link_libraries(lfe-ground PRIVATE lfe_ground_host)
+  target_compile_options(lfe-ground PRIVATE -Wall -Wextra -Werror)
 endif()

@@ -49,12 +49,6 @@ if(NOT LFE_PLATFORM)
   target_compile_options(lfe-faults PRIVATE -Wall -Wextra -Werror)
 endif()
 
-if(LFE_SIM_HOST)
-  add_executable(lfe-ground lfe_ground/main.cpp)
-  target_link_libraries(lfe-ground PRIVATE lfe_sim_host lfe_ground_host)
-  target_compile_options(lfe-ground PRIVATE -Wall -Wextra -Werror)
-endif()
-
 # lfe-perf: the cycle between two markers, for exact instruction counts under qemu (make
 # target-perf, docs/design/performance.md); reference_cycle.cpp is the straightforward baseline.
 add_executable(lfe-perf bench/lfe_perf.cpp bench/reference_cycle.cpp ${LFE_TARGET_STARTUP})

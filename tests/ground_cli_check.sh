@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CLI-002: lfe-ground detect and fit-internal (and XFT-008: fit-external) at tool level: --help, clear errors naming the file,
+# CLI-002: lfe-ground detect and fit-internal (and XFT-008: fit-external, invert-attitude) at tool level: --help, clear errors naming the file,
 # exit codes (0 ok, 1 bad input, CLI11's own code for a bad command line), the products written,
 # and the plots' fallback when matplotlib or python3 is missing (CSV still written, reason said).
 set -uo pipefail
@@ -63,16 +63,51 @@ check 0 "table build from the fitted model" "$g" table build --internal "$out/mo
 check 0 "table show of it" "$g" table show "$out/table.bin"
 expect "$out/stdout" "all checks passed" "the fitted table is not accepted as the board checks it"
 
-# invert-attitude (docs/design/external-fit.md): help, errors naming the file, the reference source.
-scen="$(cd "$(dirname "$0")/.." && pwd)/sim/scenarios/paper-like.json"
+# invert-attitude (docs/design/external-fit.md) on the ground's own files (camera, orbit, plan:
+# docs/icd/camera-file.md, orbit-file.md, plan-file.md) of a one-pass generate: help, a pass
+# inverted, errors naming the file, the line and the field, the reference source.
 check 0 "invert-attitude --help" "$g" invert-attitude --help
 expect "$out/stdout" "--gcp" "invert-attitude --help does not list --gcp"
 expect "$out/stdout" "--smooth-window" "invert-attitude --help does not list --smooth-window"
+expect "$out/stdout" "--camera" "invert-attitude --help does not list --camera"
+/usr/bin/python3 - "$(cd "$(dirname "$0")/.." && pwd)/sim/scenarios/paper-like.json" "$out/one-pass.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+s["name"], s["days"] = "invert-check", 0.03
+s["side_swing"]["sites"] = [{"name": "Manitoba", "lat_deg": 52.0, "lon_deg": -95.0, "height_m": 300}]
+json.dump(s, open(sys.argv[2], "w"), indent=1)
+PY
+gen="$out/gen"
+check 0 "generate one pass" "$bin/lfe-sim" generate --scenario "$out/one-pass.json" --out "$gen" --quiet
+for f in camera.csv orbit.csv manoeuvres.csv gcp/Manitoba-p000.csv; do
+  n=$((n + 1)); [ -s "$gen/$f" ] || say "generate did not write $f"
+done
+files=(--camera "$gen/camera.csv" --orbit "$gen/orbit.csv" --plan "$gen/manoeuvres.csv")
+check 0 "invert-attitude --truth" "$g" invert-attitude "${files[@]}" --gcp "$gen/gcp/Manitoba-p000.csv" \
+  --truth "$gen/truth/day-01.csv" --out "$out/series.csv"
+expect "$out/stdout" "^Manitoba p000 t .* used, " "invert-attitude did not invert the pass"
+expect "$out/stdout" "series: .*, 1 samples" "invert-attitude did not write the pass's sample"
 printf 'format,lfe-gcp-1\nsite,Lhasa\n' >"$out/short-gcp.csv"
-check 1 "invert-attitude of a truncated control-point file" "$g" invert-attitude --scenario "$scen" --gcp "$out/short-gcp.csv" --truth "$out/short-gcp.csv" --out "$out/s.csv"
-expect "$out/stderr" "short-gcp.csv' line 3" "truncated control points: the error does not name the file and line"
-check 1 "invert-attitude without a reference source" "$g" invert-attitude --scenario "$scen" --gcp "$out/short-gcp.csv" --out "$out/s.csv"
+check 1 "invert-attitude of a truncated control-point file" "$g" invert-attitude "${files[@]}" --gcp "$out/short-gcp.csv" --truth "$out/short-gcp.csv" --out "$out/s.csv"
+expect "$out/stderr" "short-gcp.csv' line 3 (pass_id)" "truncated control points: the error does not name the file, line and field"
+check 1 "invert-attitude without a reference source" "$g" invert-attitude "${files[@]}" --gcp "$out/short-gcp.csv" --out "$out/s.csv"
 expect "$out/stderr" "give --replay or --truth" "no reference source: unclear error"
+sed 's/^psi_y_rad,\([^,]*\),[^,]*,/psi_y_rad,\1,-1e-6,/' "$gen/camera.csv" >"$out/bad-camera.csv"
+check 1 "invert-attitude with a decreasing psi_y" "$g" invert-attitude --camera "$out/bad-camera.csv" --orbit "$gen/orbit.csv" \
+  --plan "$gen/manoeuvres.csv" --gcp "$gen/gcp/Manitoba-p000.csv" --truth "$gen/truth/day-01.csv" --out "$out/s.csv"
+expect "$out/stderr" "camera file '.*bad-camera.csv' line 5 (psi_y_rad): must increase" "bad camera: file, line and field not named"
+sed 's/^detectors,.*/detectors,30k/' "$gen/camera.csv" >"$out/bad-camera.csv"
+check 1 "invert-attitude with a non-integer detector count" "$g" invert-attitude --camera "$out/bad-camera.csv" --orbit "$gen/orbit.csv" \
+  --plan "$gen/manoeuvres.csv" --gcp "$gen/gcp/Manitoba-p000.csv" --truth "$gen/truth/day-01.csv" --out "$out/s.csv"
+expect "$out/stderr" "bad-camera.csv' line 2 (detectors): not an integer: '30k'" "bad detectors: file, line and field not named"
+awk 'NR != 9' "$gen/orbit.csv" | sed 's/^rows,\(.*\)/rows,X/' >"$out/bad-orbit.csv"
+check 1 "invert-attitude with a bad orbit file" "$g" invert-attitude --camera "$gen/camera.csv" --orbit "$out/bad-orbit.csv" \
+  --plan "$gen/manoeuvres.csv" --gcp "$gen/gcp/Manitoba-p000.csv" --truth "$gen/truth/day-01.csv" --out "$out/s.csv"
+expect "$out/stderr" "orbit file '.*bad-orbit.csv' line 3 (rows): not an integer" "bad orbit: file, line and field not named"
+head -n 3 "$gen/manoeuvres.csv" | sed 's/^manoeuvres,.*/manoeuvres,0/' >"$out/empty-plan.csv"
+check 1 "invert-attitude of a pass the plan does not hold" "$g" invert-attitude --camera "$gen/camera.csv" --orbit "$gen/orbit.csv" \
+  --plan "$out/empty-plan.csv" --gcp "$gen/gcp/Manitoba-p000.csv" --truth "$gen/truth/day-01.csv" --out "$out/s.csv"
+expect "$out/stderr" "plans no manoeuvre over Manitoba" "a pass outside the plan: unclear error"
 
 # fit-external (docs/design/external-fit.md XFT-008): help, errors naming the file, a fit over a
 # partial coverage that table build combines with the internal model of M = 2 and table show accepts.

@@ -6,6 +6,8 @@
 
 #include <erfa.h>
 
+#include "geometry/geometry.hpp"
+
 namespace lfe::sim {
 namespace {
 
@@ -123,6 +125,16 @@ Vec3 EarthFrames::sunDirection(double t_gps_s) const {
   double w = 0.0;
   node(t_gps_s, t0_, kSunStep, sun_.size(), k, w);
   return ((1.0 - w) * sun_[k] + w * sun_[k + 1]).normalized();
+}
+
+double EarthFrames::argumentOfLatitude(double t_gps_s, const Vec3& r_gcrs, const Vec3& v_gcrs) const {
+  const Mat3 R = itrfFromGcrs(t_gps_s);
+  const Vec3 r = R * r_gcrs, v = R * v_gcrs;
+  const Vec3 h = r.cross(v).normalized();
+  const Vec3 n = Vec3(-h.y(), h.x(), 0.0).normalized();  // ascending node: z x h
+  const Vec3 rn = r.normalized();
+  const double u = std::fmod(std::atan2(rn.dot(h.cross(n)), rn.dot(n)), 2.0 * kPiHost);
+  return u < 0.0 ? u + 2.0 * kPiHost : u;
 }
 
 Vec3 geodeticToItrf(double lat_rad, double lon_rad, double h_m) {

@@ -44,6 +44,10 @@ class EarthFrames {
   void toItrf(double t_gps_s, const Vec3& r_gcrs, const Vec3& v_gcrs, Vec3& r_itrf, Vec3& v_itrf) const;
   // Unit vector Earth -> Sun in GCRS (geometric, from eraEpv00).
   Vec3 sunDirection(double t_gps_s) const;
+  // Argument of latitude [rad, 0..2 pi) of the GCRS state (r, v) at t_gps_s as the board defines
+  // it (fsw/phase: in the Earth-fixed frame; u is invariant to a rotation about the pole of date, so
+  // the rotation to ITRF at t_gps_s gives it).
+  double argumentOfLatitude(double t_gps_s, const Vec3& r_gcrs_m, const Vec3& v_gcrs_m_s) const;
 
  private:
   static constexpr double kC2iStep = 3600.0;

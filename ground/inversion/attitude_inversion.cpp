@@ -242,6 +242,32 @@ std::vector<WindowAttitude> invertAttitude(const ControlPointFile& f, const Push
   return out;
 }
 
+PoseFunction orbitPose(const Orbit& orbit) {
+  return [&orbit](double t_epoch_gps_s, double dt_s) {
+    CameraPose p;
+    orbit.at(t_epoch_gps_s, dt_s, p.r_antenna_gcrs_m, p.v_gcrs_m_s);
+    p.q_gcrs_from_body = nadirAttitude(p.r_antenna_gcrs_m, p.v_gcrs_m_s);
+    p.q_body_from_cam = Quat::Identity();
+    return p;
+  };
+}
+
+PoseFunction plannedPose(const Orbit& orbit, const PlannedManoeuvre& m) {
+  const PoseFunction position = orbitPose(orbit);
+  return [position, m](double t_epoch_gps_s, double dt_s) {
+    const double hold_begin = m.t_centre_gps_s - 0.5 * m.hold_s, hold_end = m.t_centre_gps_s + 0.5 * m.hold_s;
+    if (!((t_epoch_gps_s - hold_begin) + dt_s >= 0.0 && (t_epoch_gps_s - hold_end) + dt_s <= 0.0)) {
+      throw std::out_of_range("plan: " + std::to_string(t_epoch_gps_s + dt_s) + " s GPS is outside the hold of the " +
+                              "manoeuvre over " + m.site + " (the roll is known only there)");
+    }
+    CameraPose p = position(t_epoch_gps_s, dt_s);
+    if (m.roll_rad != 0.0) {
+      p.q_gcrs_from_body = (p.q_gcrs_from_body * Quat(Eigen::AngleAxisd(m.roll_rad, Vec3::UnitX()))).normalized();
+    }
+    return p;
+  };
+}
+
 bool ReferenceAttitude::at(double tq, Quat& q_out, double max_gap_s) const {
   const auto it = std::upper_bound(t.begin(), t.end(), tq);
   if (it == t.begin() || it == t.end()) return false;

@@ -19,6 +19,8 @@
 #include "common/eigen.hpp"
 #include "geometry/camera.hpp"
 #include "io/control_points.hpp"
+#include "io/orbit_file.hpp"
+#include "io/plan_file.hpp"
 
 namespace lfe::sim {
 
@@ -43,6 +45,15 @@ struct WindowAttitude {
   bool ok = false;
   std::string why;                  // when !ok
 };
+
+// The ground's camera pose sources, from its own files (no simulator): position and velocity from
+// the orbit file, and as the body attitude either the orbit's nadir frame (orbitPose: the position
+// source of boardPose and smoothedPose) or that frame rolled about body x by the plan's held roll
+// (plannedPose: the attitude that turns the GPS lever arm during the pass; it refuses instants
+// outside the hold, std::out_of_range). q_body_from_cam is the identity: the inversion solves for
+// the camera attitude itself. The orbit must outlive the functions.
+PoseFunction orbitPose(const Orbit& orbit);
+PoseFunction plannedPose(const Orbit& orbit, const PlannedManoeuvre& m);
 
 // The attitude per window. cam gives the camera model, the perspective centre and the GPS state
 // (its pose function; its epoch must be f.t0_gps_s).

@@ -2,11 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
+
+#include "io/line_reader.hpp"
 
 namespace lfe::sim {
 namespace {
@@ -29,58 +28,31 @@ void writeControlPoints(const std::string& path, const ControlPointFile& f) {
 }
 
 ControlPointFile readControlPoints(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open control points '" + path + "'");
-  int n_line = 0;
-  std::string line;
-  auto fail = [&](const std::string& what) -> void {
-    throw std::runtime_error("control points '" + path + "' line " + std::to_string(n_line) + ": " + what);
-  };
-  auto value = [&](const char* key) {
-    ++n_line;
-    if (!std::getline(in, line)) fail(std::string("missing '") + key + "'");
-    const std::string prefix = std::string(key) + ",";
-    if (line.rfind(prefix, 0) != 0) fail(std::string("expected '") + key + ",...'");
-    return line.substr(prefix.size());
-  };
-  auto number = [&](const char* key) {
-    const std::string v = value(key);
-    char* end = nullptr;
-    const double x = std::strtod(v.c_str(), &end);
-    if (v.empty() || *end != '\0' || !std::isfinite(x)) fail(std::string(key) + ": not a finite number");
-    return x;
-  };
+  LineReader in(path, "control points");
   ControlPointFile f;
-  if (value("format") != kFormat) fail(std::string("format must be ") + kFormat);
-  f.site = value("site");
-  f.pass_id = value("pass_id");
-  f.t0_gps_s = number("t0_gps_s");
-  f.line_rate_hz = number("line_rate_hz");
-  if (!(f.line_rate_hz > 0.0)) fail("line_rate_hz must be positive");
-  const double count = number("points");
-  ++n_line;
-  if (!std::getline(in, line) || line != kColumns) fail(std::string("expected the column header ") + kColumns);
-  while (std::getline(in, line)) {
-    ++n_line;
+  if (in.keyed("format", 1)[0] != kFormat) in.fail("format", std::string("must be ") + kFormat);
+  f.site = in.keyed("site", 1)[0];
+  f.pass_id = in.keyed("pass_id", 1)[0];
+  f.t0_gps_s = in.number(in.keyed("t0_gps_s", 1)[0], "t0_gps_s");
+  f.line_rate_hz = in.number(in.keyed("line_rate_hz", 1)[0], "line_rate_hz");
+  if (!(f.line_rate_hz > 0.0)) in.fail("line_rate_hz", "must be positive");
+  const long long count = in.integer(in.keyed("points", 1)[0], "points");
+  std::string line;
+  if (!in.next(line) || line != kColumns) in.fail("", std::string("expected the column header ") + kColumns);
+  const char* const names[7] = {"id", "lat_deg", "lon_deg", "h_m", "line", "sample", "truth_outlier"};
+  while (in.next(line)) {
     if (line.empty()) continue;
-    std::istringstream ss(line);
-    std::string c[7];
-    int k = 0;
-    while (k < 7 && std::getline(ss, c[k], ',')) ++k;
-    std::string extra;
-    if (k != 7 || std::getline(ss, extra)) fail("expected 7 columns");
+    const std::vector<std::string> c = splitCells(line);
+    if (c.size() != 7) in.fail("", "expected 7 columns, found " + std::to_string(c.size()));
     double v[6];
-    for (int i = 0; i < 6; ++i) {
-      char* end = nullptr;
-      v[i] = std::strtod(c[i].c_str(), &end);
-      if (c[i].empty() || *end != '\0' || !std::isfinite(v[i])) fail("column " + std::to_string(i + 1) + ": not a finite number");
-    }
-    if (c[6] != "0" && c[6] != "1") fail("truth_outlier must be 0 or 1");
-    if (!(std::fabs(v[1]) <= 90.0 && std::fabs(v[2]) <= 360.0)) fail("latitude or longitude out of range");
+    for (int i = 0; i < 6; ++i) v[i] = in.number(c[i], names[i]);
+    if (c[6] != "0" && c[6] != "1") in.fail(names[6], "must be 0 or 1");
+    if (!(std::fabs(v[1]) <= 90.0)) in.fail(names[1], "out of range [-90, 90]");
+    if (!(std::fabs(v[2]) <= 360.0)) in.fail(names[2], "out of range [-360, 360]");
     f.points.push_back({static_cast<int>(v[0]), v[1], v[2], v[3], v[4], v[5], c[6] == "1"});
   }
-  if (static_cast<double>(f.points.size()) != count) {
-    throw std::runtime_error("control points '" + path + "': 'points' says " + std::to_string(static_cast<long>(count)) +
+  if (static_cast<long long>(f.points.size()) != count) {
+    throw std::runtime_error("control points '" + path + "': 'points' says " + std::to_string(count) +
                              ", the file holds " + std::to_string(f.points.size()));
   }
   return f;

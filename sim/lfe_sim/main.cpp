@@ -117,8 +117,8 @@ int runGenerate(const std::string& path, const std::string& out_dir, double days
                 k == 7 ? "(ref->cam)" : "(->ref)   ", sum.set_min_arcsec[k][0], sum.set_max_arcsec[k][0],
                 sum.set_min_arcsec[k][1], sum.set_max_arcsec[k][1], sum.set_min_arcsec[k][2], sum.set_max_arcsec[k][2]);
   }
-  std::printf("  written: %s/{telemetry/day-NN.bin, truth/day-NN.csv, manoeuvres.csv, mission.json, "
-              "model-true.json, summary.json}%s\n", out_dir.c_str(),
+  std::printf("  written: %s/{telemetry/day-NN.bin, truth/day-NN.csv, manoeuvres.csv, orbit.csv, camera.csv, "
+              "mission.json, model-true.json, summary.json}%s\n", out_dir.c_str(),
               sum.gcp_passes > 0 ? (", gcp/<site>-pNNN.csv (" + std::to_string(sum.gcp_passes) + " passes)").c_str() : "");
   return 0;
 }

@@ -61,9 +61,11 @@ in_days() {  # the gcp files whose pass lies on one of the given days
 mapfile -t fit_gcp < <(in_days "${fit_days[@]}")
 mapfile -t fit_replays < <(for d in "${fit_days[@]}"; do printf -- '--replay\n%s/replay-internal-%02d.csv\n' "$out" "$d"; done)
 mapfile -t fit_truths < <(for d in "${fit_days[@]}"; do printf -- '--truth\n%s/truth/day-%02d.csv\n' "$gen" "$d"; done)
-"$bin/lfe-ground" invert-attitude --scenario "$scenario" --days "$days" "${fit_gcp[@]}" "${fit_replays[@]}" \
+# the ground's own files as generate writes them (camera, precise orbit, plan), no scenario
+ground_files=(--camera "$gen/camera.csv" --orbit "$gen/orbit.csv" --plan "$gen/manoeuvres.csv")
+"$bin/lfe-ground" invert-attitude "${ground_files[@]}" "${fit_gcp[@]}" "${fit_replays[@]}" \
   --out "$out/series-external-replay.csv" >"$out/invert-replay.txt" &
-"$bin/lfe-ground" invert-attitude --scenario "$scenario" --days "$days" "${fit_gcp[@]}" "${fit_truths[@]}" \
+"$bin/lfe-ground" invert-attitude "${ground_files[@]}" "${fit_gcp[@]}" "${fit_truths[@]}" \
   --out "$out/series-external-truth.csv" >"$out/invert-truth.txt" &
 wait  # the two cores: the board's reference and the truth's (for the report's comparison) together
 grep -c ' used, ' "$out/invert-replay.txt" | sed 's/^/   windows inverted: /'

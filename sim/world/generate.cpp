@@ -10,16 +10,20 @@
 #include <vector>
 
 #include "codec/packets.hpp"
-#include "io/file_io.hpp"
 #include "geometry/geometry.hpp"
+#include "io/camera_file.hpp"
+#include "io/file_io.hpp"
 #include "io/model_file.hpp"
-#include "world/calibration_field.hpp"
+#include "io/orbit_file.hpp"
+#include "io/plan_file.hpp"
 #include "math/rotation.hpp"
+#include "world/calibration_field.hpp"
 
 namespace lfe::sim {
 namespace {
 
 constexpr double kDay = 86400.0;
+constexpr double kOrbitStepS = 10.0;  // the orbit file's rows (docs/icd/orbit-file.md)
 const char* const kSetNames[kSetCount] = {"AB", "AC", "BC", "A", "B", "C", "ABC", "Ext"};
 
 struct FileCloser {
@@ -238,13 +242,24 @@ GenerateSummary generateScenario(const Scenario& s, const std::string& out_dir,
 
   // ---- plan, mission, true model ----
   {
-    File mf = openOut(out_dir + "/manoeuvres.csv");
-    std::fprintf(mf.get(), "site,t_centre_gps_s,roll_deg,t_begin_gps_s,t_end_gps_s\n");
+    // The ground's own inputs (docs/icd/plan-file.md, orbit-file.md, camera-file.md): the plan as
+    // commanded, the true orbit as the precise orbit product, the camera as calibrated.
+    std::vector<PlannedManoeuvre> plan;
     for (const Manoeuvre& m : model.manoeuvres()) {
-      std::fprintf(mf.get(), "%s,%.3f,%.6f,%.3f,%.3f\n", m.site.c_str(), m.t_centre_gps_s, m.roll_rad / kDegHost,
-                   m.t_begin_s, m.t_end_s);
+      plan.push_back({m.site, m.t_centre_gps_s, m.roll_rad, m.t_begin_s, m.t_end_s, s.swing_hold_s});
     }
+    writePlanFile(out_dir + "/manoeuvres.csv", plan);
+    std::vector<OrbitRow> orbit;
+    for (int64_t k = 0;; ++k) {
+      const double t = t0 + static_cast<double>(k) * kOrbitStepS;
+      const ScenarioModel::State st = model.stateAt(t);
+      orbit.push_back({t, st.r_gcrs_m, st.v_gcrs_m_s});
+      if (t >= t_end) break;
+    }
+    writeOrbitFile(out_dir + "/orbit.csv", orbit);
+    writeCameraFile(out_dir + "/camera.csv", s.camera_model);
   }
+
   if (s.gcp.enabled) {
     ensureDirectory(out_dir + "/gcp");
     for (size_t k = 0; k < model.manoeuvres().size(); ++k) {

@@ -7,7 +7,10 @@
 //   truth/day-NN.csv      truth at truth.rate_hz: attitude, camera, every mode's true datum
 //                         conversion to the reference, the true external datum, inter-boresight
 //                         deviations, head visibility, side swing, beta angle
-//   manoeuvres.csv        the side-swing plan (site, centre time, roll, slew begin and end)
+//   manoeuvres.csv        the side-swing plan (site, centre time, roll, slew begin and end, hold;
+//                         docs/icd/plan-file.md)
+//   orbit.csv             the true orbit every 10 s as the precise orbit product (docs/icd/orbit-file.md)
+//   camera.csv            the camera's interior orientation and GPS lever arm (docs/icd/camera-file.md)
 //   mission.json          the mission configuration (head installations, compensator limits)
 //   model-true.json       harmonic analysis (M = 8) of the orbit-periodic part at the start's beta
 //   gcp/<site>-pNNN.csv   control points of side-swing pass NNN (scenario gcp.enabled;

@@ -25,14 +25,6 @@ double wrap(double a) {
   return a < 0.0 ? a + kTwoPi : a;
 }
 
-// u of (r, v) in a frame whose z axis is the pole of date: the board's definition (fsw/phase).
-double argumentOfLatitude(const Vec3& r, const Vec3& v) {
-  const Vec3 h = r.cross(v).normalized();
-  const Vec3 n = Vec3(-h.y(), h.x(), 0.0).normalized();  // ascending node: z x h
-  const Vec3 rn = r.normalized();
-  return wrap(std::atan2(rn.dot(h.cross(n)), rn.dot(n)));
-}
-
 }  // namespace
 
 double AxisSeries::at(double u) const {
@@ -336,13 +328,6 @@ ScenarioModel::ScenarioModel(const Scenario& s)
   planManoeuvres();
 }
 
-double ScenarioModel::uBoard(const Vec3& r, const Vec3& v, double t) const {
-  // u is invariant to a rotation about the pole of date, so C2I (which keeps that pole as z) is
-  // enough: R3(ERA) would not change it.
-  const Mat3 R = frames_.itrfFromGcrs(t);
-  return argumentOfLatitude(R * r, R * v);
-}
-
 void ScenarioModel::meanState(double t, Vec3& r, Vec3& v, double dt_s) const {
   const double dt = (t - s_.t_start_gps_s) + dt_s;
   const double u = s_.u0_deg * kDegHost + u_rate_ * dt;
@@ -359,7 +344,7 @@ ScenarioModel::State ScenarioModel::stateAt(double t, double dt_s) const {
   State st;
   st.t_s = t + dt_s;
   meanState(t, st.r_gcrs_m, st.v_gcrs_m_s, dt_s);
-  st.u_rad = uBoard(st.r_gcrs_m, st.v_gcrs_m_s, st.t_s);
+  st.u_rad = frames_.argumentOfLatitude(st.t_s, st.r_gcrs_m, st.v_gcrs_m_s);
   st.roll_rad = rollAt(t, dt_s);
   const Quat q_nadir = nadirAttitude(st.r_gcrs_m, st.v_gcrs_m_s);
   st.q_gcrs_from_body = st.roll_rad == 0.0

@@ -145,7 +145,6 @@ class ScenarioModel {
  private:
   void planManoeuvres();
   double rollAt(double t_gps_s, double dt_s) const;
-  double uBoard(const Vec3& r_gcrs, const Vec3& v_gcrs, double t) const;
   // J2 secular mean elements at t_gps_s + dt_s.
   void meanState(double t_gps_s, Vec3& r_gcrs_m, Vec3& v_gcrs_m_s, double dt_s = 0.0) const;
   TrueInstallation deformed(const State& st, bool periodic_only) const;

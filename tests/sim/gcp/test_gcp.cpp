@@ -8,12 +8,17 @@
 #include <fstream>
 #include <iterator>
 #include <random>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
 #include "geometry/geometry.hpp"
 #include "inversion/attitude_inversion.hpp"
+#include "io/camera_file.hpp"
+#include "io/orbit_file.hpp"
+#include "io/plan_file.hpp"
 #include "world/calibration_field.hpp"
 #include "world/generate.hpp"
 #include "world/scenario.hpp"
@@ -278,6 +283,52 @@ TEST(Gcp, GeneratorPassesDeterministicAndInvertible) {
               ec[2], wc[0].rms_px);
   CHECK(err <= 0.05);
   std::system(("rm -rf " + d1 + " " + d2 + " " + d3).c_str());
+}
+
+// EXT-008: the ground's own inputs as generate writes them (camera.csv, orbit.csv, manoeuvres.csv:
+// docs/icd/camera-file.md, orbit-file.md, plan-file.md) give the pass the same camera attitude as
+// the simulator's truth pose, to 1e-6", and the same argument of latitude: the ground needs no
+// scenario.
+TEST(Gcp, GroundFilesGiveTheTruthPosesInversion) {
+  Scenario s = loadScenario(std::string(LFE_SOURCE_DIR) + "/sim/scenarios/paper-like.json");
+  s.days = 1.0;
+  double first_end = 0.0;
+  {
+    const ScenarioModel probe(s);
+    first_end = probe.manoeuvres()[0].t_end_s;
+  }
+  s.days = (first_end - s.t_start_gps_s + 120.0) / 86400.0;
+  const std::string dir = tempDir();
+  generateScenario(s, dir);
+  const ScenarioModel model(s);
+  const Manoeuvre& man = model.manoeuvres()[0];
+  const ControlPointFile f = readControlPoints(dir + "/gcp/" + man.site + "-p000.csv");
+  const PushbroomCamera truth_cam(s.camera_model, truthPose(model), model.frames(), f.t0_gps_s);
+  const std::vector<WindowAttitude> want = invertAttitude(f, truth_cam, InversionOptions{});
+
+  const CameraModel camera = readCameraFile(dir + "/camera.csv");
+  const Orbit orbit = readOrbitFile(dir + "/orbit.csv");
+  const std::vector<PlannedManoeuvre> plan = readPlanFile(dir + "/manoeuvres.csv");
+  const PlannedManoeuvre* pm = findManoeuvre(plan, f.site, f.t0_gps_s);
+  CHECK(pm != nullptr);
+  DOUBLES_EQUAL(man.t_centre_gps_s, pm->t_centre_gps_s, 0.0);
+  DOUBLES_EQUAL(s.swing_hold_s, pm->hold_s, 0.0);
+  const EarthFrames frames(orbit.tBegin() - 3600.0, orbit.tEnd() + 3600.0);
+  const PushbroomCamera cam(camera, plannedPose(orbit, *pm), frames, f.t0_gps_s);
+  const std::vector<WindowAttitude> got = invertAttitude(f, cam, InversionOptions{});
+  CHECK_EQUAL(want.size(), got.size());
+  CHECK_TRUE(got[0].ok);
+  CHECK_EQUAL(want[0].used, got[0].used);
+  const double diff = errorOf(want[0].q_gcrs_from_cam, got[0].q_gcrs_from_cam).norm() / kAs;
+  Vec3 r, v;
+  orbit.at(got[0].t_gps_s, 0.0, r, v);
+  const double du = frames.argumentOfLatitude(got[0].t_gps_s, r, v) - model.stateAt(want[0].t_gps_s).u_rad;
+  std::printf("\n  EXT-008 %s: ground files vs truth pose: attitude %.2e\", u %.2e rad ", man.site.c_str(), diff, du);
+  CHECK(diff < 1e-6);
+  CHECK(std::fabs(du) < 1e-12);
+  // The plan's roll is known only in the hold: the pose refuses instants outside it.
+  CHECK_THROWS(std::out_of_range, plannedPose(orbit, *pm)(pm->t_centre_gps_s - 0.5 * pm->hold_s - 0.01, 0.0));
+  std::system(("rm -rf " + dir).c_str());
 }
 
 // EXT-007: the scenario's gcp section: defaults off, values read, a bad field named.

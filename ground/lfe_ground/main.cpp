@@ -1,12 +1,15 @@
-// lfe-ground: the ground calibration chain's tools.
+// lfe-ground: the ground segment's tools, on downlinked telemetry and the ground's own files.
 //   lfe-ground detect --telemetry FILE [--telemetry FILE ...] --mission M.json --out DIR [--rate HZ]
 //   lfe-ground fit-internal --telemetry FILE [...] --mission M.json --out MODEL.json [options]
 //   lfe-ground table build --internal MODEL.json [--external MODEL.json] --table-id N
 //                          --valid-from GPS_S --valid-until GPS_S [--created GPS_S] --out TABLE.bin
 //   lfe-ground table show TABLE.bin
 //   lfe-ground fit-external --series SERIES.csv [...] --out MODEL.json [--report R.json] [--plots DIR]
-//   lfe-ground invert-attitude --scenario S.json [--days N] --gcp FILE [--gcp FILE ...]
+//   lfe-ground invert-attitude --camera C.csv --orbit O.csv --plan P.csv --gcp FILE [--gcp FILE ...]
 //                              (--replay R.csv ... | --truth day-NN.csv ...) --out SERIES.csv [--window S]
+//   lfe-ground table from-dump --tm TM.bin --out TABLE.bin
+//   lfe-ground uplink --table TABLE.bin --out TC.bin [--activate-at GPS_S] [--dump-at GPS_S]
+//   lfe-ground import-gracefo --data DIR --satellite C|D --out DIR
 // Tables are encoded and validated by fsw's own codec (fsw/table): what build writes is exactly
 // what the board accepts, and show checks it the way the board does.
 #include <algorithm>
@@ -25,19 +28,22 @@
 
 #include <CLI/CLI.hpp>
 
-#include "series/detect.hpp"
-#include "io/file_io.hpp"
 #include "commanding/uplink.hpp"
+#include "fit/external_fit.hpp"
 #include "fit/internal_fit.hpp"
-#include "io/mission.hpp"
-#include "io/model_file.hpp"
+#include "geometry/frames.hpp"
+#include "geometry/geometry.hpp"
+#include "import/gracefo_import.hpp"
 #include "inversion/attitude_inversion.hpp"
 #include "inversion/attitude_smoothing.hpp"
 #include "inversion/board_pose.hpp"
-#include "import/gracefo_import.hpp"
-#include "fit/external_fit.hpp"
-#include "world/scenario.hpp"
-#include "geometry/geometry.hpp"
+#include "io/camera_file.hpp"
+#include "io/file_io.hpp"
+#include "io/mission.hpp"
+#include "io/model_file.hpp"
+#include "io/orbit_file.hpp"
+#include "io/plan_file.hpp"
+#include "series/detect.hpp"
 #include "table/table.hpp"
 
 namespace {
@@ -172,63 +178,92 @@ lfe::sim::GroundSeriesOptions seriesOptions(const std::vector<std::string>& tele
   return o;
 }
 
-// invert-attitude: camera attitude per window of each control-point file (seed eq. 5), then the
-// series internal (reference) datum -> camera (docs/design/external-fit.md).
-int invertAttitude(const std::string& scenario, double days, const std::vector<std::string>& gcp,
-                   const std::vector<std::string>& replay, const std::vector<std::string>& truth,
-                   const lfe::sim::InversionOptions& o, const std::string& out, const std::string& attitudes,
-                   double smooth_window_s, bool no_smooth) {
-  if (replay.empty() == truth.empty()) throw std::runtime_error("give --replay or --truth (one of them)");
-  lfe::sim::Scenario s = lfe::sim::loadScenario(scenario);
-  if (days > 0.0) s.days = days;
-  lfe::sim::SmoothingOptions so;
-  so.window_s = replay.empty() ? 0.0 : lfe::sim::smoothingWindow(s.swing_hold_s, smooth_window_s, no_smooth);
-  std::vector<lfe::sim::ControlPointFile> files;  // read first: a bad file fails before the large CSVs
-  for (const std::string& path : gcp) files.push_back(lfe::sim::readControlPoints(path));
-  const lfe::sim::ScenarioModel model(s);
-  // The reference-datum attitude: the truth's, the board's as the replay gives it, or (default with
-  // --replay) the board's smoothed over the pass's hold as the evaluation does (ground processing).
-  const lfe::sim::ReferenceAttitude ref = !replay.empty() && so.window_s > 0.0 ? lfe::sim::ReferenceAttitude{}
-                                          : replay.empty() ? lfe::sim::loadReferenceFromTruth(truth)
-                                                           : lfe::sim::loadReferenceFromReplay(replay);
-  const lfe::sim::BoardAttitude board_att = so.window_s > 0.0 ? lfe::sim::BoardAttitude::fromReplayCsvs(replay)
-                                                              : lfe::sim::BoardAttitude({});
-  const lfe::sim::PoseFunction truth_pose = lfe::sim::truthPose(model);
-  const lfe::sim::PoseFunction board_pose = lfe::sim::boardPose(board_att, truth_pose);
+// invert-attitude: camera attitude per window of each control-point file (Wang et al. 2017, eq. 5),
+// then the series internal (reference) datum -> camera (docs/design/external-fit.md). The ground's
+// own inputs only: the camera file (interior orientation, GPS lever arm), the orbit file (the
+// precise orbit), the plan (the pass's hold and roll), the control points and the board's
+// attitude (or, for testing, the simulator's truth).
+struct InversionInputs {
+  std::string camera, orbit, plan;
+  std::vector<std::string> gcp, replay, truth;
+  std::string out, attitudes;
+  double smooth_window_s = -1.0;
+  bool no_smooth = false;
+};
+
+int invertAttitude(const InversionInputs& in, const lfe::sim::InversionOptions& o) {
+  if (in.replay.empty() == in.truth.empty()) throw std::runtime_error("give --replay or --truth (one of them)");
+  const lfe::sim::CameraModel camera = lfe::sim::readCameraFile(in.camera);
+  const lfe::sim::Orbit orbit = lfe::sim::readOrbitFile(in.orbit);
+  const std::vector<lfe::sim::PlannedManoeuvre> plan = lfe::sim::readPlanFile(in.plan);
+  // The default with --replay: the board's attitude smoothed over the pass's hold, as the
+  // positioning evaluation does (ground processing); --no-smooth or --smooth-window 0: unsmoothed.
+  const bool smooth = !in.replay.empty() && !in.no_smooth && in.smooth_window_s != 0.0;
+  struct Pass {
+    lfe::sim::ControlPointFile points;
+    const lfe::sim::PlannedManoeuvre* manoeuvre;
+    lfe::sim::SmoothingOptions smoothing;
+  };
+  std::vector<Pass> passes;  // every file checked first: a bad one fails before the large CSVs
+  for (const std::string& path : in.gcp) {
+    Pass p{lfe::sim::readControlPoints(path), nullptr, {}};
+    const lfe::sim::ControlPointFile& f = p.points;
+    if (f.line_rate_hz != camera.line_rate_hz) {
+      throw std::runtime_error("'" + path + "': line_rate_hz " + std::to_string(f.line_rate_hz) + " is not the camera's (" +
+                               std::to_string(camera.line_rate_hz) + " Hz in '" + in.camera + "')");
+    }
+    p.manoeuvre = lfe::sim::findManoeuvre(plan, f.site, f.t0_gps_s);
+    if (!p.manoeuvre) {
+      throw std::runtime_error("'" + path + "': '" + in.plan + "' plans no manoeuvre over " + f.site + " at this pass");
+    }
+    for (const lfe::sim::ControlPoint& c : f.points) {
+      const double t = f.t0_gps_s + c.line / f.line_rate_hz;
+      if (!p.manoeuvre->holds(t) || t < orbit.tBegin() || t > orbit.tEnd()) {
+        throw std::runtime_error("'" + path + "': point " + std::to_string(c.id) + " at " + std::to_string(t) +
+                                 " s GPS lies outside the planned hold over " + f.site + " or the orbit file's span");
+      }
+    }
+    if (smooth) {
+      p.smoothing.window_s = lfe::sim::smoothingWindow(p.manoeuvre->hold_s, in.smooth_window_s, false);
+      if (!(p.smoothing.window_s > 0.0)) {
+        throw std::runtime_error("'" + path + "': the planned hold over " + f.site + " is too short to smooth over "
+                                 "(give --no-smooth)");
+      }
+    }
+    passes.push_back(p);
+  }
+  const lfe::sim::EarthFrames frames(orbit.tBegin() - 3600.0, orbit.tEnd() + 3600.0);
+  const lfe::sim::PoseFunction orbit_pose = lfe::sim::orbitPose(orbit);
+  // The reference-datum attitude: the board's smoothed (default with --replay), the board's as the
+  // replay gives it, or the truth's.
+  const lfe::sim::ReferenceAttitude ref = smooth ? lfe::sim::ReferenceAttitude{}
+                                          : in.replay.empty() ? lfe::sim::loadReferenceFromTruth(in.truth)
+                                                              : lfe::sim::loadReferenceFromReplay(in.replay);
+  const lfe::sim::BoardAttitude board_att =
+      smooth ? lfe::sim::BoardAttitude::fromReplayCsvs(in.replay) : lfe::sim::BoardAttitude({});
+  const lfe::sim::PoseFunction board_pose = lfe::sim::boardPose(board_att, orbit_pose);
   std::vector<lfe::sim::DatumSample> series;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> af(nullptr, &std::fclose);
-  if (!attitudes.empty()) {
-    af.reset(std::fopen(attitudes.c_str(), "wb"));
-    if (!af) throw std::runtime_error("cannot write '" + attitudes + "'");
+  if (!in.attitudes.empty()) {
+    af.reset(std::fopen(in.attitudes.c_str(), "wb"));
+    if (!af) throw std::runtime_error("cannot write '" + in.attitudes + "'");
     std::fprintf(af.get(), "site,pass_id,t_gps_s,qw,qx,qy,qz,cov_xx,cov_xy,cov_xz,cov_yy,cov_yz,cov_zz,used,rejected,"
                            "rms_px,rms_as\n");
   }
-  for (size_t k = 0; k < files.size(); ++k) {
-    const lfe::sim::ControlPointFile& f = files[k];
-    const std::string& path = gcp[k];
-    if (!(f.t0_gps_s >= s.t_start_gps_s && f.t0_gps_s < model.tEnd())) {
-      throw std::runtime_error("'" + path + "': pass outside the scenario's span (give --days as for generate)");
-    }
-    // The truth pose's body attitude turns the lever arm: the plan must be generate's (same --days).
-    const auto& plan = model.manoeuvres();
-    const auto man = std::find_if(plan.begin(), plan.end(), [&](const lfe::sim::Manoeuvre& m) {
-      return m.site == f.site && m.t_begin_s <= f.t0_gps_s && f.t0_gps_s <= m.t_end_s;
-    });
-    if (man == plan.end()) {
-      throw std::runtime_error("'" + path + "': the scenario plans no manoeuvre over " + f.site +
-                               " at this pass (give the scenario and --days of lfe-sim generate)");
-    }
+  for (const Pass& pass : passes) {
+    const lfe::sim::ControlPointFile& f = pass.points;
     lfe::sim::PoseFunction smoothed;
-    if (so.window_s > 0.0) {
+    if (smooth) {
       try {
-        smoothed = lfe::sim::smoothedPose(board_pose, truth_pose, man->t_centre_gps_s, so);
+        smoothed = lfe::sim::smoothedPose(board_pose, orbit_pose, pass.manoeuvre->t_centre_gps_s, pass.smoothing);
       } catch (const lfe::sim::BoardAttitudeUnavailable& e) {
         std::printf("%s %s: no smoothed reference attitude (%s): left out of the series\n", f.site.c_str(),
                     f.pass_id.c_str(), e.what());
         continue;
       }
     }
-    const lfe::sim::PushbroomCamera cam(s.camera_model, lfe::sim::truthPose(model), model.frames(), f.t0_gps_s);
+    // The plan's held roll turns the lever arm; the orbit gives the perspective centre's track.
+    const lfe::sim::PushbroomCamera cam(camera, lfe::sim::plannedPose(orbit, *pass.manoeuvre), frames, f.t0_gps_s);
     for (const lfe::sim::WindowAttitude& w : lfe::sim::invertAttitude(f, cam, o)) {
       if (!w.ok) {
         std::printf("%s %s t %.3f: no attitude (%s)\n", f.site.c_str(), f.pass_id.c_str(), w.t_gps_s, w.why.c_str());
@@ -253,7 +288,9 @@ int invertAttitude(const std::string& scenario, double days, const std::vector<s
         std::printf("  no reference attitude at %.3f: left out of the series\n", w.t_gps_s);
         continue;
       }
-      series.push_back(lfe::sim::datumSample(w, q_ref, model.stateAt(w.t_gps_s).u_rad));
+      lfe::Vec3 r, v;
+      orbit.at(w.t_gps_s, 0.0, r, v);
+      series.push_back(lfe::sim::datumSample(w, q_ref, frames.argumentOfLatitude(w.t_gps_s, r, v)));
       const lfe::sim::DatumSample& d = series.back();
       std::printf("  cam <- ref: yaw %+.3f roll %+.3f pitch %+.3f arcsec (sigma %.3f %.3f %.3f), u %.4f rad\n",
                   d.angles_arcsec[0], d.angles_arcsec[1], d.angles_arcsec[2], d.sigma_arcsec[0], d.sigma_arcsec[1],
@@ -261,8 +298,8 @@ int invertAttitude(const std::string& scenario, double days, const std::vector<s
     }
   }
   std::sort(series.begin(), series.end(), [](const auto& a, const auto& b) { return a.t_gps_s < b.t_gps_s; });
-  lfe::sim::writeDatumSeries(out, series);
-  std::printf("series: %s, %zu samples\n", out.c_str(), series.size());
+  lfe::sim::writeDatumSeries(in.out, series);
+  std::printf("series: %s, %zu samples\n", in.out.c_str(), series.size());
   return 0;
 }
 
@@ -363,24 +400,23 @@ int main(int argc, char** argv) {
 
   auto* inv = app.add_subcommand("invert-attitude", "camera attitude from control points per window (seed eq. 5) "
                                                      "and the series reference datum -> camera");
-  std::string i_scenario, i_out, i_att;
-  double i_days = 0.0;
-  std::vector<std::string> i_gcp, i_replay, i_truth;
+  InversionInputs ii;
   lfe::sim::InversionOptions io;
-  inv->add_option("--scenario", i_scenario, "scenario file of lfe-sim generate (camera model, orbit: the GPS track)")
+  inv->add_option("--camera", ii.camera, "camera file: interior orientation and GPS lever arm (docs/icd/camera-file.md; "
+                  "lfe-sim generate writes camera.csv)")->required()->check(CLI::ExistingFile);
+  inv->add_option("--orbit", ii.orbit, "orbit file: the precise orbit (docs/icd/orbit-file.md; generate's orbit.csv)")
       ->required()->check(CLI::ExistingFile);
-  inv->add_option("--days", i_days, "days as given to lfe-sim generate (default: the scenario's)");
-  inv->add_option("--gcp", i_gcp, "control-point file (docs/icd/control-points.md); repeatable")->required()->check(CLI::ExistingFile);
-  inv->add_option("--replay", i_replay, "replay CSV with an internal-only table: the reference-datum attitude")->check(CLI::ExistingFile);
-  inv->add_option("--truth", i_truth, "truth/day-NN.csv instead: q_ref = q_cam * D(Ext) (testing)")->check(CLI::ExistingFile);
-  inv->add_option("--out", i_out, "series CSV to write")->required();
-  inv->add_option("--attitudes", i_att, "also write the per-window attitudes and covariances (CSV)");
+  inv->add_option("--plan", ii.plan, "side-swing plan: each pass's hold and roll (docs/icd/plan-file.md; generate's "
+                  "manoeuvres.csv)")->required()->check(CLI::ExistingFile);
+  inv->add_option("--gcp", ii.gcp, "control-point file (docs/icd/control-points.md); repeatable")->required()->check(CLI::ExistingFile);
+  inv->add_option("--replay", ii.replay, "replay CSV with an internal-only table: the reference-datum attitude")->check(CLI::ExistingFile);
+  inv->add_option("--truth", ii.truth, "truth/day-NN.csv instead: q_ref = q_cam * D(Ext) (testing)")->check(CLI::ExistingFile);
+  inv->add_option("--out", ii.out, "series CSV to write")->required();
+  inv->add_option("--attitudes", ii.attitudes, "also write the per-window attitudes and covariances (CSV)");
   inv->add_option("--window", io.window_s, "[s] sub-window length; 0: the whole pass")->check(CLI::NonNegativeNumber)->capture_default_str();
-  double i_window = -1.0;
-  bool i_no_smooth = false;
-  inv->add_option("--smooth-window", i_window, "[s] with --replay: the board's attitude smoothed over this window around "
-                  "each pass, as evaluate does (default: the side-swing hold minus 2 s; 0: none)")->check(CLI::NonNegativeNumber);
-  inv->add_flag("--no-smooth", i_no_smooth, "with --replay: the board's attitude at the window's time, unsmoothed");
+  inv->add_option("--smooth-window", ii.smooth_window_s, "[s] with --replay: the board's attitude smoothed over this window "
+                  "around each pass, as evaluate does (default: the planned hold minus 2 s; 0: none)")->check(CLI::NonNegativeNumber);
+  inv->add_flag("--no-smooth", ii.no_smooth, "with --replay: the board's attitude at the window's time, unsmoothed");
   inv->add_option("--reject-k", io.reject_k, "reject |residual| > k robust sigma")->check(CLI::Range(2.0, 100.0))->capture_default_str();
 
   auto* fx = app.add_subcommand("fit-external", "external datum model (reference -> camera) from invert-attitude "
@@ -469,7 +505,7 @@ int main(int argc, char** argv) {
     if (fd->parsed()) return fromDump(fd_tm, fd_table_id, fd_inactive, fd_out);
     if (b->parsed()) return build(internal, external, table_id, from, until, created, out);
     if (s->parsed()) return show(path);
-    if (inv->parsed()) return invertAttitude(i_scenario, i_days, i_gcp, i_replay, i_truth, io, i_out, i_att, i_window, i_no_smooth);
+    if (inv->parsed()) return invertAttitude(ii, io);
 
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lfe-ground: error: %s\n", e.what());

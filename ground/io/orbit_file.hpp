@@ -1,0 +1,50 @@
+// The orbit file lfe-orbit-1 (docs/icd/orbit-file.md): the precise orbit of the GPS antenna's
+// phase centre as the ground gets it from orbit determination: GCRS ("J2000") position and
+// velocity at GPS times, interpolated to any instant. The ground's attitude inversion takes the
+// camera's position and the orbit (nadir) frame from it. lfe-sim generate writes its true orbit
+// into it every 10 s (a precise orbit product is good to centimetres; the simulator's is exact up
+// to the interpolation, micrometres).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "common/eigen.hpp"
+
+namespace lfe::sim {
+
+struct OrbitRow {
+  double t_gps_s;
+  Vec3 r_gcrs_m;    // GPS antenna phase centre
+  Vec3 v_gcrs_m_s;  // its velocity
+};
+
+class Orbit {
+ public:
+  static constexpr int kPoints = 8;          // Lagrange interpolation over 8 rows (degree 7)
+  static constexpr double kMaxStepS = 60.0;  // longest step between rows
+
+  // Rows in strictly increasing time, at least kPoints of them, no step longer than kMaxStepS;
+  // else std::invalid_argument.
+  explicit Orbit(std::vector<OrbitRow> rows);
+
+  // Position and velocity at t_epoch_gps_s + dt_s: Lagrange over the 8 rows around the instant
+  // (the nearest 8 at the ends), the offsets from the rows formed as (t_i - t_epoch) - dt_s so
+  // that a short dt_s keeps its resolution (a GPS time near 1.4e9 s has a 0.24 us ulp, 1.8 mm of
+  // orbit). Throws std::out_of_range outside [first row, last row].
+  void at(double t_epoch_gps_s, double dt_s, Vec3& r_gcrs_m, Vec3& v_gcrs_m_s) const;
+
+  double tBegin() const { return rows_.front().t_gps_s; }
+  double tEnd() const { return rows_.back().t_gps_s; }
+  const std::vector<OrbitRow>& rows() const { return rows_; }
+
+ private:
+  std::vector<OrbitRow> rows_;
+};
+
+// Throws std::runtime_error naming the file, the line and the column on any error.
+Orbit readOrbitFile(const std::string& path);
+// Time as %.6f, position %.6f (um), velocity %.9f (nm/s). Throws naming the file.
+void writeOrbitFile(const std::string& path, const std::vector<OrbitRow>& rows);
+
+}  // namespace lfe::sim
