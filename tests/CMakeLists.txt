@@ -73,12 +73,12 @@ foreach(area IN LISTS LFE_TEST_AREAS)
   endforeach()
 endforeach()
 
-# Real GRACE-FO products for tests/sim/gracefo (outside the repository; the test says when it
+# Real GRACE-FO products for tests/ground/import (outside the repository; the test says when it
 # skips them). Overridden at run time by the environment variable LFE_SHARED_DATA.
 set(LFE_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "shared test data (holds gracefo-2023-06-01/); never copied into the repository")
-if(TARGET test_sim_gracefo)
-  target_compile_definitions(test_sim_gracefo PRIVATE LFE_SHARED_DATA_DIR="${LFE_SHARED_DATA_DIR}")
+if(TARGET test_ground_import)
+  target_compile_definitions(test_ground_import PRIVATE LFE_SHARED_DATA_DIR="${LFE_SHARED_DATA_DIR}")
 endif()
 
 # Non-CppUTest checks (heap counting, symbol audit, golden replay) are added below as they exist.

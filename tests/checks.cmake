@@ -58,3 +58,9 @@ add_test(NAME faults.campaign
 # audit can fail (its self-test plants each kind of violation).
 add_test(NAME audit.sources COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/audit_sources.py ${PROJECT_SOURCE_DIR})
 add_test(NAME audit.sources_selftest COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/audit_sources.py --self-test)
+
+# LAY-001 (docs/architecture.md, "Folders"): the include arrows run one way: fsw/ includes only
+# fsw/, hal/ only hal/ and fsw/, ground/ only ground/, hal/ and fsw/ (never sim/), sim/ any of them;
+# no folder's CMake links a library it may not use. The self-test plants each kind of violation.
+add_test(NAME layout.includes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layout_check.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME layout.includes_selftest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layout_check.sh --self-test)

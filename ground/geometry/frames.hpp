@@ -61,7 +61,7 @@ class EarthFrames {
 Mat3 itrfFromGcrsDirect(double t_gps_s);
 Vec3 sunDirectionDirect(double t_gps_s);
 
-// WGS84 ellipsoid (ERFA's eraEform(ERFA_WGS84) values; tests/sim/camera checks them).
+// WGS84 ellipsoid (ERFA's eraEform(ERFA_WGS84) values; tests/ground/geometry checks them).
 constexpr double kWgs84A_m = 6378137.0;
 constexpr double kWgs84F = 1.0 / 298.257223563;
 constexpr double kWgs84B_m = kWgs84A_m * (1.0 - kWgs84F);

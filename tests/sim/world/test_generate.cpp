@@ -1,7 +1,7 @@
-// The realistic simulator (docs/design/simulator.md, GEN-xxx): determinism, orbit, frames against
-// ERFA's own one-call transformation, the sun against a known equinox, the GPS state against the
-// board's phase code, blinding against the sun geometry, manoeuvre profiles, the paper-like
-// scenario's magnitudes, and clear errors for bad scenario files.
+// The realistic simulator (docs/design/simulator.md, GEN-xxx): determinism, orbit, the GPS state
+// against the board's phase code, blinding against the sun geometry, manoeuvre profiles, the paper-like
+// scenario's magnitudes, and clear errors for bad scenario files. Frames and the sun (GEN-003,
+// GEN-004): tests/ground/geometry.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -124,44 +124,6 @@ TEST(Generate, SunSynchronousNodeKeepsItsLocalTime) {
     const double lst_h = 12.0 + dra / kDeg / 15.0;
     DOUBLES_EQUAL(10.5, lst_h, 1.0 / 60.0);
   }
-}
-
-// GEN-003: our GCRS -> ITRF (tabulated C2I, exact ERA) equals ERFA's one-call eraC2t06a (zero
-// polar motion) to 0.1 mas at instants between the nodes.
-TEST(Generate, FramesMatchErfaC2t06a) {
-  const double t0 = 1400000000.0;
-  const lfe::sim::EarthFrames f(t0, t0 + 86400.0);
-  for (double dt : {0.0, 1234.5, 1800.0, 43210.7, 86399.0}) {
-    const double t = t0 + dt;
-    const lfe::sim::JulianDates d = lfe::sim::julianDates(t);
-    double rc2t[3][3];
-    eraC2t06a(d.tt1, d.tt2, d.ut11, d.ut12, 0.0, 0.0, rc2t);
-    const lfe::Mat3 R = f.itrfFromGcrs(t);
-    double worst = 0.0;
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) worst = std::max(worst, std::fabs(R(i, j) - rc2t[i][j]));
-    }
-    CHECK_TRUE_TEXT(worst < 0.1e-3 * kAs, "C2T differs from eraC2t06a");
-  }
-  // Time scales: 2024-05-18 has TAI - UTC = 37 s, so UTC = GPS - 18 s.
-  DOUBLES_EQUAL(37.0, lfe::sim::taiMinusUtc(t0), 0.0);
-}
-
-// GEN-004: the sun at the March 2024 equinox (2024-03-20 03:06 UTC, USNO) is on the true equator
-// of date at right ascension 0 (equinox of date: GCRS rotated by ERFA's eraPnm06a), within 0.02 deg.
-TEST(Generate, SunAtEquinox) {
-  // GPS time of 2024-03-20 03:06:00 UTC: days from 1980-01-06 plus 18 leap seconds.
-  double jd1 = 0.0, jd2 = 0.0;
-  eraCal2jd(2024, 3, 20, &jd1, &jd2);
-  const double t_gps = (jd1 + jd2 - 2444244.5) * 86400.0 + 3 * 3600.0 + 6 * 60.0 + 18.0;
-  const Vec3 g = lfe::sim::sunDirectionDirect(t_gps);
-  const lfe::sim::JulianDates d = lfe::sim::julianDates(t_gps);
-  double npb[3][3];
-  eraPnm06a(d.tt1, d.tt2, npb);
-  Vec3 s;
-  for (int i = 0; i < 3; ++i) s[i] = npb[i][0] * g.x() + npb[i][1] * g.y() + npb[i][2] * g.z();
-  DOUBLES_EQUAL(0.0, std::asin(s.z()) / kDeg, 0.02);
-  DOUBLES_EQUAL(0.0, std::atan2(s.y(), s.x()) / kDeg, 0.02);
 }
 
 // GEN-005: every GPS packet, through the board's phase code, gives the truth's u at that second

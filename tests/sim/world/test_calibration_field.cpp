@@ -1,100 +1,37 @@
-// Calibration-field control points and the attitude inversion (docs/design/external-fit.md,
-// EXT-xxx): a known attitude from noiseless points, the error against the reported covariance
-// with 0.3 px noise, outlier rejection, the control-point file round trip, the simulated passes of
-// the generator (deterministic, telemetry unchanged) and their inversion against the truth.
+// The simulated calibration field (docs/design/external-fit.md, EXT-006..008; POS-006): generate's
+// control-point files per pass (deterministic, telemetry unchanged) inverted against the truth, the
+// scenario's gcp section, the ground's own files (camera, orbit, plan) against the truth pose, and
+// the site terrain shared with the positioning evaluation.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <iterator>
-#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
+#include "geometry/frames.hpp"
 #include "geometry/geometry.hpp"
 #include "inversion/attitude_inversion.hpp"
 #include "io/camera_file.hpp"
 #include "io/orbit_file.hpp"
 #include "io/plan_file.hpp"
+#include "support/files.hpp"
 #include "world/calibration_field.hpp"
 #include "world/generate.hpp"
 #include "world/scenario.hpp"
-#include "math/rotation.hpp"
-#include "support/files.hpp"
 
 // CppUTest last: its leak-detection macros redefine new for what follows.
 #include <CppUTest/TestHarness.h>
 
 namespace {
 
-using lfe::Mat3;
 using lfe::Quat;
 using lfe::Vec3;
 using namespace lfe::sim;
-constexpr double kDeg = kDegHost;
 constexpr double kAs = kArcsecHost;
-constexpr double kStart = 1400000000.0;
-constexpr double kT0 = kStart + 600.0;
 
-std::string tempDir() { return lfe::test::tempDir("lfe-gcp"); }
+std::string tempDir() { return lfe::test::tempDir("lfe-calibration-field"); }
 using lfe::test::slurp;
-
-Scenario nadirScenario() {
-  Scenario s;
-  s.t_start_gps_s = kStart;
-  s.days = 0.02;
-  return s;
-}
-
-// A known attitude: the orbit frame of the truth state times a fixed delta (25 deg side swing and
-// tens of arcseconds about each axis); the camera installation is the identity.
-const Quat kDelta = (Quat(Eigen::AngleAxisd(25.0 * kDeg, Vec3::UnitX())) *
-                     rotationVector(Vec3(31.0, -47.0, 120.0) * kAs)).normalized();
-PoseFunction knownPose(const ScenarioModel& m) {
-  const PoseFunction truth = truthPose(m);
-  return [truth](double t0, double dt) {
-    CameraPose p = truth(t0, dt);
-    p.q_gcrs_from_body = nadirAttitude(p.r_antenna_gcrs_m, p.v_gcrs_m_s) * kDelta;
-    p.q_body_from_cam = Quat::Identity();
-    return p;
-  };
-}
-
-// n points over 2 s of lines and the whole line, on a 300 m flat height, projected exactly;
-// noise_px per coordinate and n_out outliers of 5..30 px added.
-ControlPointFile points(const PushbroomCamera& cam, int n, double noise_px, int n_out, uint64_t seed) {
-  ControlPointFile f;
-  f.site = "Test";
-  f.pass_id = "p000";
-  f.t0_gps_s = cam.t0();
-  f.line_rate_hz = cam.model().line_rate_hz;
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> uni(0.0, 1.0);
-  std::normal_distribution<double> g(0.0, noise_px > 0.0 ? noise_px : 1.0);
-  for (int k = 0; k < n; ++k) {
-    const double line = 2.0 * f.line_rate_hz * uni(rng), sample = (cam.model().detectors - 1) * uni(rng);
-    GroundPoint gp;
-    ImagePoint ip;
-    CHECK(cam.locate(line, sample, 300.0, gp) == CameraStatus::Ok);
-    CHECK(cam.project(gp.itrf_m, ip, line) == CameraStatus::Ok);
-    ControlPoint p{k + 1, gp.lat_rad / kDeg, gp.lon_rad / kDeg, gp.h_m, ip.line, ip.sample, false};
-    if (noise_px > 0.0) {
-      p.line += g(rng);
-      p.sample += g(rng);
-    }
-    if (k < n_out) {
-      const double r = 5.0 + 25.0 * uni(rng), a = 6.283185307179586 * uni(rng);
-      p.line += r * std::cos(a);
-      p.sample += r * std::sin(a);
-      p.truth_outlier = true;
-    }
-    f.points.push_back(p);
-  }
-  return f;
-}
 
 // Error rotation e of q_est = q_true Exp(e) [rad].
 Vec3 errorOf(const Quat& q_true, const Quat& q_est) {
@@ -102,124 +39,17 @@ Vec3 errorOf(const Quat& q_true, const Quat& q_est) {
   return aa.angle() * aa.axis() * (aa.angle() > 3.14159265358979 ? -1.0 : 1.0);
 }
 
-Quat trueCam(const PushbroomCamera& cam, double t) {
-  const LineGeometry g = cam.geometryAt(t - cam.t0());
-  return Quat(g.R_gcrs_from_cam);
-}
+// The camera's true attitude at t (the truth pose's body attitude and installation).
+Quat trueCam(const PushbroomCamera& cam, double t) { return Quat(cam.geometryAt(t - cam.t0()).R_gcrs_from_cam); }
 
 }  // namespace
 
-TEST_GROUP(Gcp){};
-
-// EXT-001: noiseless control points give the known attitude to <= 0.05" (issue requirement).
-TEST(Gcp, NoiselessPointsRecoverKnownAttitude) {
-  const ScenarioModel m(nadirScenario());
-  const PushbroomCamera cam(m.scenario().camera_model, knownPose(m), m.frames(), kT0);
-  for (int n : {2, 3, 60}) {
-    const ControlPointFile f = points(cam, n, 0.0, 0, 7);
-    const auto w = invertAttitude(f, cam, InversionOptions{});
-    CHECK_EQUAL(1u, w.size());
-    CHECK_TRUE(w[0].ok);
-    CHECK_EQUAL(n, w[0].used);
-    const double err = errorOf(trueCam(cam, w[0].t_gps_s), w[0].q_gcrs_from_cam).norm() / kAs;
-    std::printf("\n  EXT-001 n=%d: error %.6f\", RMS %.2e px ", n, err, w[0].rms_px);
-    CHECK(err <= 0.05);
-  }
-}
-
-// EXT-002: with 0.3 px noise the error lies within the reported covariance (chi-square, 3 dof,
-// 99.9 %: 16.27) in every one of 20 seeds, and per axis within 3.5 sigma.
-TEST(Gcp, NoisyErrorWithinReportedCovariance) {
-  const ScenarioModel m(nadirScenario());
-  const PushbroomCamera cam(m.scenario().camera_model, knownPose(m), m.frames(), kT0);
-  double chi2_sum = 0.0;
-  for (uint64_t seed = 1; seed <= 20; ++seed) {
-    const ControlPointFile f = points(cam, 60, 0.3, 0, seed);
-    const auto w = invertAttitude(f, cam, InversionOptions{});
-    CHECK_TRUE(w[0].ok);
-    const Vec3 e = errorOf(trueCam(cam, w[0].t_gps_s), w[0].q_gcrs_from_cam);
-    const double chi2 = e.dot(w[0].cov_rad2.inverse() * e);
-    chi2_sum += chi2;
-    CHECK(chi2 < 16.27);
-    for (int a = 0; a < 3; ++a) CHECK(std::fabs(e[a]) <= 3.5 * std::sqrt(w[0].cov_rad2(a, a)));
-    CHECK(std::fabs(w[0].rms_px - 0.3) < 0.08);
-    if (seed == 1) {
-      std::printf("\n  EXT-002: error x/y/z %.3f/%.3f/%.3f\", sigma %.3f/%.3f/%.3f\", RMS %.3f px ", e[0] / kAs,
-                  e[1] / kAs, e[2] / kAs, std::sqrt(w[0].cov_rad2(0, 0)) / kAs, std::sqrt(w[0].cov_rad2(1, 1)) / kAs,
-                  std::sqrt(w[0].cov_rad2(2, 2)) / kAs, w[0].rms_px);
-    }
-  }
-  std::printf("\n  EXT-002: mean chi-square %.2f (expected 3) ", chi2_sum / 20.0);
-  CHECK(chi2_sum / 20.0 < 6.0);
-}
-
-// EXT-003: injected outliers (5..30 px) are rejected, the good points kept, the attitude unharmed.
-TEST(Gcp, OutliersRejected) {
-  const ScenarioModel m(nadirScenario());
-  const PushbroomCamera cam(m.scenario().camera_model, knownPose(m), m.frames(), kT0);
-  for (uint64_t seed = 1; seed <= 10; ++seed) {
-    const ControlPointFile f = points(cam, 60, 0.3, 3, 100 + seed);
-    const auto w = invertAttitude(f, cam, InversionOptions{});
-    CHECK_TRUE(w[0].ok);
-    CHECK_EQUAL(3, w[0].truth_outliers_rejected);
-    CHECK_EQUAL(0, w[0].truth_outliers_kept);
-    CHECK(w[0].rejected <= 4);  // at most one good point lost
-    const Vec3 e = errorOf(trueCam(cam, w[0].t_gps_s), w[0].q_gcrs_from_cam);
-    CHECK(e.dot(w[0].cov_rad2.inverse() * e) < 16.27);
-  }
-}
-
-// EXT-004: two coincident directions cannot fix the attitude: refused, not a wrong answer.
-TEST(Gcp, CollinearPointsRefused) {
-  const ScenarioModel m(nadirScenario());
-  const PushbroomCamera cam(m.scenario().camera_model, knownPose(m), m.frames(), kT0);
-  ControlPointFile f = points(cam, 1, 0.0, 0, 3);
-  f.points.push_back(f.points[0]);
-  f.points[1].id = 2;
-  const auto w = invertAttitude(f, cam, InversionOptions{});
-  CHECK_FALSE(w[0].ok);
-}
-
-// EXT-005: the control-point file round trip (docs/icd/control-points.md), and its errors.
-TEST(Gcp, FileRoundTrip) {
-  const ScenarioModel m(nadirScenario());
-  const PushbroomCamera cam(m.scenario().camera_model, knownPose(m), m.frames(), kT0);
-  ControlPointFile f = points(cam, 20, 0.3, 2, 5);
-  const std::string dir = tempDir(), path = dir + "/Test-p000.csv";
-  writeControlPoints(path, f);
-  const ControlPointFile g = readControlPoints(path);
-  STRCMP_EQUAL(f.site.c_str(), g.site.c_str());
-  STRCMP_EQUAL(f.pass_id.c_str(), g.pass_id.c_str());
-  DOUBLES_EQUAL(f.t0_gps_s, g.t0_gps_s, 0.0);
-  DOUBLES_EQUAL(f.line_rate_hz, g.line_rate_hz, 0.0);
-  CHECK_EQUAL(f.points.size(), g.points.size());
-  for (size_t k = 0; k < f.points.size(); ++k) {
-    CHECK_EQUAL(f.points[k].id, g.points[k].id);
-    DOUBLES_EQUAL(f.points[k].lat_deg, g.points[k].lat_deg, 5e-13);
-    DOUBLES_EQUAL(f.points[k].lon_deg, g.points[k].lon_deg, 5e-13);
-    DOUBLES_EQUAL(f.points[k].h_m, g.points[k].h_m, 5e-7);
-    DOUBLES_EQUAL(f.points[k].line, g.points[k].line, 5e-7);
-    DOUBLES_EQUAL(f.points[k].sample, g.points[k].sample, 5e-7);
-    CHECK_EQUAL(f.points[k].truth_outlier, g.points[k].truth_outlier);
-  }
-  writeControlPoints(dir + "/again.csv", g);
-  CHECK(slurp(path) == slurp(dir + "/again.csv"));
-  std::string text = slurp(path);
-  text.replace(text.find("points,20"), 9, "points,21");
-  std::ofstream(dir + "/bad.csv") << text;
-  try {
-    readControlPoints(dir + "/bad.csv");
-    FAIL("a wrong point count was accepted");
-  } catch (const std::runtime_error& e) {
-    CHECK(std::string(e.what()).find("bad.csv") != std::string::npos);
-  }
-  std::system(("rm -rf " + dir).c_str());
-}
+TEST_GROUP(CalibrationField){};
 
 // EXT-006: lfe-sim generate with gcp on: a file per pass, byte-identical for the same seed, the
 // telemetry and truth the same as with gcp off; the passes invert to the true camera attitude and
 // the series to the true Ext angles within the reported sigmas.
-TEST(Gcp, GeneratorPassesDeterministicAndInvertible) {
+TEST(CalibrationField, GeneratorPassesDeterministicAndInvertible) {
   Scenario s = loadScenario(std::string(LFE_SOURCE_DIR) + "/sim/scenarios/paper-like.json");
   s.days = 1.0;
   double first_end = 0.0;
@@ -289,7 +119,7 @@ TEST(Gcp, GeneratorPassesDeterministicAndInvertible) {
 // docs/icd/camera-file.md, orbit-file.md, plan-file.md) give the pass the same camera attitude as
 // the simulator's truth pose, to 1e-6", and the same argument of latitude: the ground needs no
 // scenario.
-TEST(Gcp, GroundFilesGiveTheTruthPosesInversion) {
+TEST(CalibrationField, GroundFilesGiveTheTruthPosesInversion) {
   Scenario s = loadScenario(std::string(LFE_SOURCE_DIR) + "/sim/scenarios/paper-like.json");
   s.days = 1.0;
   double first_end = 0.0;
@@ -332,7 +162,7 @@ TEST(Gcp, GroundFilesGiveTheTruthPosesInversion) {
 }
 
 // EXT-007: the scenario's gcp section: defaults off, values read, a bad field named.
-TEST(Gcp, ScenarioGcpSection) {
+TEST(CalibrationField, ScenarioGcpSection) {
   const std::string dir = tempDir();
   const std::string good = dir + "/good.json", bad = dir + "/bad.json";
   std::ofstream(good) << R"({"format": "lfe-scenario-1", "gcp": {"enabled": true, "points": 80, "noise_px": 0.5,
@@ -353,4 +183,18 @@ TEST(Gcp, ScenarioGcpSection) {
     CHECK(std::string(e.what()).find("bad.json': gcp.points") != std::string::npos);
   }
   std::system(("rm -rf " + dir).c_str());
+}
+
+// POS-006: the evaluation's ground is the control points' ground (siteTerrain, one definition):
+// deterministic, the site's height within the relief amplitude.
+TEST(CalibrationField, SiteTerrainIsDeterministicAndGentle) {
+  const lfe::sim::Site site{"Lhasa", 29.65, 91.1, 3650.0, {}};
+  const auto h = lfe::sim::siteTerrain(site, 7, 40.0);
+  const auto h2 = lfe::sim::siteTerrain(site, 7, 40.0);
+  const double lat = 29.65 * lfe::sim::kDegHost, lon = 91.1 * lfe::sim::kDegHost;
+  for (int k = 0; k < 100; ++k) {
+    const double v = h(lat + 1e-4 * k, lon - 2e-4 * k);
+    CHECK(v >= 3610.0 && v <= 3690.0);
+    DOUBLES_EQUAL(v, h2(lat + 1e-4 * k, lon - 2e-4 * k), 0.0);
+  }
 }

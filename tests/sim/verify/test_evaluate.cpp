@@ -1,7 +1,7 @@
 // Positioning evaluation (docs/design/positioning.md, POS-xxx): the geometry on hand-made cases
 // (a known pitch or roll of the camera moves the ground along or across the track by range x angle),
-// a board attitude equal to the truth gives 0 m, the board pose's interpolation against the truth
-// between rows, the refusals, and the scene passes of a scenario.
+// a board attitude equal to the truth gives 0 m, GPS noise per scene, and the scene passes of a
+// scenario. The board pose itself: tests/ground/inversion (POS-004, POS-005).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,15 +12,13 @@
 
 #include <unistd.h>
 
-#include "common/types.hpp"
 #include "geometry/geometry.hpp"
-#include "replay/replay.hpp"
 #include "inversion/board_pose.hpp"
-#include "verify/evaluate.hpp"
-#include "world/calibration_field.hpp"
-#include "world/scenario.hpp"
-#include "world/calibration_field.hpp"
 #include "math/rotation.hpp"
+#include "replay/replay.hpp"
+#include "support/board_rows.hpp"
+#include "verify/evaluate.hpp"
+#include "world/scenario.hpp"
 
 // CppUTest last: its leak-detection macros redefine new for what follows.
 #include <CppUTest/TestHarness.h>
@@ -76,22 +74,7 @@ double centreRange(const lfe::sim::ScenarioModel& m, const PoseFunction& truth, 
   return gp.range_m;
 }
 
-// Truth's camera attitude q_gcrs_from_cam.
-Quat truthCamera(const PoseFunction& truth, double t0, double dt) {
-  const CameraPose p = truth(t0, dt);
-  return (p.q_gcrs_from_body * p.q_body_from_cam).normalized();
-}
-
-// Board rows at 10 Hz on [t_begin, t_end] with the truth's camera attitude, all valid.
-std::vector<lfe::sim::BoardAttitudeRow> truthRows(const PoseFunction& truth, double t_begin, double t_end) {
-  std::vector<lfe::sim::BoardAttitudeRow> rows;
-  for (int k = 0; t_begin + 0.1 * k <= t_end; ++k) {
-    rows.push_back({t_begin + 0.1 * k, truthCamera(truth, t_begin, 0.1 * k), lfe::out_flags::kAttitudeValid});
-  }
-  return rows;
-}
-
-double angleArcsec(const Quat& a, const Quat& b) { return a.angularDistance(b) / kAs; }
+using lfe::test::boardRows;
 
 }  // namespace
 
@@ -187,7 +170,7 @@ TEST(Evaluate, BoardEqualToTruthGivesZero) {
     {
       std::ofstream f(path);
       f << lfe::sim::csvHeader(hex);
-      for (const auto& row : truthRows(truth, std::floor(pass.t_centre_gps_s) - 3.0, std::floor(pass.t_centre_gps_s) + 3.0)) {
+      for (const auto& row : boardRows(truth, std::floor(pass.t_centre_gps_s) - 3.0, std::floor(pass.t_centre_gps_s) + 3.0)) {
         lfe::CycleOutput o{};
         o.t_s = row.t_gps_s;
         o.q_j2000_from_cam = lfe::math::toWire(row.q_j2000_from_cam);
@@ -209,84 +192,6 @@ TEST(Evaluate, BoardEqualToTruthGivesZero) {
     CHECK(r.scenes[0].before.accuracy_m < 1e-3);
     CHECK(r.mean_after_m < 1e-3);
     CHECK_EQUAL(16u, r.scenes[0].time_utc.size());  // "YYYY-MM-DD HH:MM"
-  }
-}
-
-// POS-004: the board pose between its 10 Hz rows against the truth: at mid-row times the slerp is
-// within 1e-4" of the truth at nadir (the attitude turns at a nearly constant rate), and within the
-// second-order bound theta'' h^2 / 8 = 0.25 deg/s^2 x 0.01 s^2 / 8 = 1.125" during a side-swing slew
-// (the scenes sit in the hold, where the roll is constant).
-TEST(Evaluate, BoardPoseInterpolatesBetweenRows) {
-  {
-    const lfe::sim::ScenarioModel m(nadirScenario(0.0));
-    const PoseFunction truth = lfe::sim::truthPose(m);
-    const lfe::sim::BoardAttitude att(truthRows(truth, kScene - 2.0, kScene + 2.0));
-    const PoseFunction board = lfe::sim::boardPose(att, truth);
-    double worst = 0.0;
-    for (int k = 0; k < 39; ++k) {
-      const double dt = 0.1 * k + 0.05;
-      const CameraPose b = board(kScene - 2.0, dt);
-      worst = std::max(worst, angleArcsec(b.q_gcrs_from_body, truthCamera(truth, kScene - 2.0, dt)));
-      CHECK((b.r_antenna_gcrs_m - truth(kScene - 2.0, dt).r_antenna_gcrs_m).norm() == 0.0);
-      CHECK(b.q_body_from_cam.isApprox(Quat::Identity(), 0.0));
-    }
-    std::printf("\nPOS-004 nadir: mid-row slerp vs truth worst %.2e arcsec", worst);
-    CHECK(worst < 1e-4);
-  }
-  lfe::sim::Scenario s = lfe::sim::loadScenario(std::string(LFE_SOURCE_DIR) + "/sim/scenarios/paper-like.json");
-  s.days = 1.0;
-  const lfe::sim::ScenarioModel m(s);
-  const lfe::sim::Manoeuvre& mv = m.manoeuvres().front();
-  const PoseFunction truth = lfe::sim::truthPose(m);
-  const double t = std::floor(mv.t_begin_s);
-  const lfe::sim::BoardAttitude att(truthRows(truth, t, t + 30.0));
-  double worst = 0.0;
-  for (int k = 0; k < 299; ++k) {
-    worst = std::max(worst, angleArcsec(att.at(t, 0.1 * k + 0.05), truthCamera(truth, t, 0.1 * k + 0.05)));
-  }
-  std::printf("\nPOS-004 slew (%s): mid-row slerp vs truth worst %.3f arcsec", mv.site.c_str(), worst);
-  CHECK(worst > 0.1 && worst < 1.2);
-}
-
-// POS-005: rows without attitude_valid, times outside the rows and gaps are refused
-// (BoardAttitudeUnavailable); a malformed CSV names the file.
-TEST(Evaluate, BoardPoseRefusesInvalidRowsAndGaps) {
-  const Quat q = Quat::Identity();
-  const uint16_t ok = lfe::out_flags::kAttitudeValid;
-  const lfe::sim::BoardAttitude att({{100.0, q, ok}, {100.1, q, 0}, {100.2, q, ok}, {100.3, q, ok}, {101.0, q, ok}});
-  CHECK_THROWS(lfe::sim::BoardAttitudeUnavailable, att.at(100.0, 0.05));  // next row invalid
-  CHECK_THROWS(lfe::sim::BoardAttitudeUnavailable, att.at(100.0, 0.15));
-  CHECK(att.at(100.2, 0.05).isApprox(q));
-  CHECK_THROWS(lfe::sim::BoardAttitudeUnavailable, att.at(100.3, 0.2));   // 0.7 s gap
-  CHECK_THROWS(lfe::sim::BoardAttitudeUnavailable, att.at(99.0, 0.5));    // before the first
-  CHECK_THROWS(lfe::sim::BoardAttitudeUnavailable, att.at(101.0, 0.01));  // after the last
-  CHECK_THROWS(std::invalid_argument, lfe::sim::BoardAttitude({{1.0, q, ok}, {1.0, q, ok}}));
-  char path[] = "/tmp/lfe-eval-XXXXXX";
-  const int fd = mkstemp(path);
-  CHECK(fd >= 0);
-  close(fd);
-  { std::ofstream(path) << lfe::sim::csvHeader(false) << "1400000000.0,1,0,zero,0,7,0x0001\n"; }
-  try {
-    lfe::sim::BoardAttitude::fromReplayCsv(path);
-    FAIL("no error for a malformed row");
-  } catch (const std::runtime_error& e) {
-    CHECK(std::string(e.what()).find(path) != std::string::npos);
-    CHECK(std::string(e.what()).find("row 2") != std::string::npos);
-  }
-  std::remove(path);
-}
-
-// POS-006: the evaluation's ground is the control points' ground (world/calibration_field.hpp siteTerrain, one
-// definition): deterministic, the site's height within the relief amplitude.
-TEST(Evaluate, SiteTerrainIsDeterministicAndGentle) {
-  const lfe::sim::Site site{"Lhasa", 29.65, 91.1, 3650.0, {}};
-  const auto h = lfe::sim::siteTerrain(site, 7, 40.0);
-  const auto h2 = lfe::sim::siteTerrain(site, 7, 40.0);
-  const double lat = 29.65 * lfe::sim::kDegHost, lon = 91.1 * lfe::sim::kDegHost;
-  for (int k = 0; k < 100; ++k) {
-    const double v = h(lat + 1e-4 * k, lon - 2e-4 * k);
-    CHECK(v >= 3610.0 && v <= 3690.0);
-    DOUBLES_EQUAL(v, h2(lat + 1e-4 * k, lon - 2e-4 * k), 0.0);
   }
 }
 

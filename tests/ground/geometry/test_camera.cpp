@@ -1,8 +1,9 @@
 // The push-broom camera (docs/design/camera.md, CAM-xxx): the direction-angle polynomial against a
 // hand calculation, the raised-ellipsoid intersection against hand-computed nadir cases, the
-// frames against ERFA called directly, the projection round trip across the swath at nadir and at
-// 45 deg side swing with terrain up to 3650 m and a DEM, the GPS lever arm's shift, the default
-// model's GSD and swath, and the scenario file's camera.model section.
+// projection round trip across the swath at nadir and at 45 deg side swing with terrain up to
+// 3650 m and a DEM, the GPS lever arm's shift, the default model's GSD and swath. The poses come
+// from a simulator scenario (a test fixture). Frames: test_frames.cpp (CAM-003); the scenario
+// file's camera.model section: tests/sim/world (CAM-007).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -145,61 +146,6 @@ TEST(Camera, RaisedEllipsoidNadirRangeIsExact) {
     DOUBLES_EQUAL(H - h, g.range_m, 1e-6);
     DOUBLES_EQUAL(h, g.h_m, 1e-6);
     DOUBLES_EQUAL(0.0, g.lat_rad, 1e-12);
-  }
-}
-
-// CAM-003: WGS84 and geodetic conversions against ERFA called directly; the ITRF transformation
-// against eraC2t06a and the split time's Earth rotation against ERFA's two-part ERA.
-TEST(Camera, FramesAgreeWithErfaCalledDirectly) {
-  double a = 0.0, fl = 0.0;
-  CHECK(eraEform(ERFA_WGS84, &a, &fl) == 0);
-  DOUBLES_EQUAL(a, lfe::sim::kWgs84A_m, 0.0);
-  DOUBLES_EQUAL(fl, lfe::sim::kWgs84F, 1e-18);
-  for (double lat : {-89.9, -45.0, 0.0, 29.65, 60.0, 90.0}) {
-    for (double lon : {-179.0, 0.0, 91.1, 180.0}) {
-      for (double h : {-400.0, 0.0, 3650.0, 490e3}) {
-        double xyz[3];
-        CHECK(eraGd2gc(ERFA_WGS84, lon * kDeg, lat * kDeg, h, xyz) == 0);
-        const Vec3 r = lfe::sim::geodeticToItrf(lat * kDeg, lon * kDeg, h);
-        CHECK((r - Vec3(xyz[0], xyz[1], xyz[2])).norm() == 0.0);
-        double la = 0.0, lo = 0.0, hh = 0.0, elong = 0.0, phi = 0.0, height = 0.0;
-        lfe::sim::itrfToGeodetic(r, la, lo, hh);
-        CHECK(eraGc2gd(ERFA_WGS84, xyz, &elong, &phi, &height) == 0);
-        DOUBLES_EQUAL(phi, la, 0.0);
-        DOUBLES_EQUAL(elong, lo, 0.0);
-        DOUBLES_EQUAL(height, hh, 0.0);
-        DOUBLES_EQUAL(lat * kDeg, la, 1e-13);  // the round trip (ERFA's own: 7.7e-14 rad at 490 km)
-        DOUBLES_EQUAL(h, hh, 1e-8);
-        if (std::fabs(lat) < 90.0 && std::fabs(lon) < 180.0) DOUBLES_EQUAL(lon * kDeg, lo, 1e-13);
-      }
-    }
-  }
-
-  // A satellite position GCRS -> ITRF: EarthFrames vs eraC2t06a with dates formed here (TT = GPS +
-  // 51.184 s; UT1 = UTC = GPS - 18 s in 2024; polar motion zero).
-  const lfe::sim::EarthFrames frames(kT0 - 100.0, kT0 + 4000.0);
-  const Vec3 r_gcrs(-2.1e6, 4.3e6, 4.9e6);
-  for (double t : {kT0, kT0 + 1234.5678, kT0 + 3599.9}) {
-    const double d1 = 2444244.5;  // 1980-01-06
-    double rc2t[3][3];
-    eraC2t06a(d1, (t + 51.184) / 86400.0, d1, (t - 18.0) / 86400.0, 0.0, 0.0, rc2t);
-    Vec3 erfa;
-    for (int i = 0; i < 3; ++i) erfa[i] = rc2t[i][0] * r_gcrs.x() + rc2t[i][1] * r_gcrs.y() + rc2t[i][2] * r_gcrs.z();
-    const double err = (frames.itrfFromGcrs(t) * r_gcrs - erfa).norm();
-    CHECK_TEXT(err < 0.1e-3 / 206265.0 * r_gcrs.norm(), "more than 0.1 mas from eraC2t06a");  // 3.4 mm
-  }
-
-  // The split time: itrfFromGcrs(t0, dt) rotates by ERFA's ERA difference over dt (two-part dates,
-  // no rounding of t0 + dt) to 5e-14 rad, 0.3 um on the equator: the limit is ERFA's own, its
-  // 0.0027 t term resolves t = 8903 days to 1.8e-12 day (3e-14 rad in two calls). Rounding
-  // t0 + dt to a double GPS time instead would err by up to 0.12 us, 8.7e-12 rad.
-  const double whole = 2451545.0 + 8903.0;           // a UT1 Julian day near kT0
-  const double frac = (kT0 - 18.0) / 86400.0 + 2444244.5 - whole;
-  for (double dt : {1e-3, 1.234567e-3}) {
-    const Mat3 M = frames.itrfFromGcrs(kT0, dt) * frames.itrfFromGcrs(kT0).transpose();
-    const double turned = std::atan2(M(0, 1), M(0, 0));
-    const double expect = eraEra00(whole, frac + dt / 86400.0) - eraEra00(whole, frac);
-    DOUBLES_EQUAL(expect, turned, 5e-14);
   }
 }
 
@@ -357,57 +303,4 @@ TEST(Camera, DefaultModelGsdAndSwath) {
   DOUBLES_EQUAL(15.0e3, swath, 0.1e3);
   const CameraPose p = lfe::sim::truthPose(model)(kStart, 0.0);
   CHECK(p.q_body_from_cam.angularDistance(Quat::Identity()) < 100.0 * lfe::sim::kArcsecHost);
-}
-
-namespace {
-std::string writeScenario(const std::string& camera_model) {
-  char tmpl[] = "/tmp/lfe-cam-XXXXXX";
-  const int fd = mkstemp(tmpl);
-  CHECK(fd >= 0);
-  close(fd);
-  std::ofstream(tmpl) << "{\"format\": \"lfe-scenario-1\", \"camera\": {\"model\": " << camera_model << "}}";
-  return tmpl;
-}
-std::string loadError(const std::string& camera_model) {
-  const std::string path = writeScenario(camera_model);
-  std::string what;
-  try {
-    lfe::sim::loadScenario(path);
-  } catch (const std::exception& e) {
-    what = e.what();
-  }
-  std::remove(path.c_str());
-  return what;
-}
-}  // namespace
-
-// CAM-007: the scenario file's camera.model section: values, defaults, and errors naming the field.
-TEST(Camera, ScenarioFileCameraModelSection) {
-  const std::string path = writeScenario(
-      "{\"detectors\": 12000, \"line_rate_hz\": 10000, \"psi_x_rad\": [1e-4, 0, 0, 0],"
-      " \"psi_y_rad\": [-0.01, 1.6e-6, 0, 1e-20], \"gps_lever_arm_body_m\": [0.1, -0.2, -0.8]}");
-  const lfe::sim::Scenario s = lfe::sim::loadScenario(path);
-  std::remove(path.c_str());
-  LONGS_EQUAL(12000, s.camera_model.detectors);
-  DOUBLES_EQUAL(10000.0, s.camera_model.line_rate_hz, 0.0);
-  DOUBLES_EQUAL(1e-4, s.camera_model.psi_x_rad[0], 0.0);
-  DOUBLES_EQUAL(1.6e-6, s.camera_model.psi_y_rad[1], 0.0);
-  DOUBLES_EQUAL(1e-20, s.camera_model.psi_y_rad[3], 0.0);
-  CHECK(s.camera_model.gps_lever_arm_body_m == Vec3(0.1, -0.2, -0.8));
-  const std::string empty = writeScenario("{}");
-  const lfe::sim::Scenario d = lfe::sim::loadScenario(empty);
-  std::remove(empty.c_str());
-  const CameraModel dflt;
-  CHECK(d.camera_model.psi_y_rad == dflt.psi_y_rad && d.camera_model.detectors == 30000);
-
-  auto has = [](const std::string& what, const char* text) {
-    CHECK_TEXT(what.find(text) != std::string::npos, what.c_str());
-  };
-  has(loadError("{\"psi_y_rad\": [0.01, -1e-6, 0, 0]}"), "camera.model.psi_y_rad: must increase");
-  has(loadError("{\"psi_x_rad\": [0, 0, 0]}"), "camera.model.psi_x_rad: must be an array of 4 numbers");
-  has(loadError("{\"detectors\": 0}"), "camera.model.detectors: out of range");
-  has(loadError("{\"detectors\": 1.5}"), "camera.model.detectors: must be an integer");
-  has(loadError("{\"gps_lever_arm_body_m\": [0, 0, 30]}"), "camera.model.gps_lever_arm_body_m: out of range");
-  has(loadError("{\"line_rate_hz\": 0}"), "camera.model.line_rate_hz: out of range");
-  has(loadError("{\"psi_x_rad\": [0.6, 0, 0, 0]}"), "camera.model.psi_x_rad: |psi| must stay within 0.5 rad");
 }

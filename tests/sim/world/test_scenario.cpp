@@ -1,0 +1,75 @@
+// The scenario file's camera.model section (docs/icd/scenario-file.md; docs/design/camera.md
+// CAM-007): values, defaults, and errors naming the field.
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
+
+#include "geometry/camera.hpp"
+#include "world/scenario.hpp"
+
+// CppUTest last: its leak-detection macros redefine new for what follows.
+#include <CppUTest/TestHarness.h>
+
+using lfe::Vec3;
+using lfe::sim::CameraModel;
+
+TEST_GROUP(Scenario){};
+
+namespace {
+// A scenario file holding only camera.model (the text given).
+std::string writeScenario(const std::string& camera_model) {
+  char tmpl[] = "/tmp/lfe-cam-XXXXXX";
+  const int fd = mkstemp(tmpl);
+  CHECK(fd >= 0);
+  close(fd);
+  std::ofstream(tmpl) << "{\"format\": \"lfe-scenario-1\", \"camera\": {\"model\": " << camera_model << "}}";
+  return tmpl;
+}
+// loadScenario's error for that file ("" if none).
+std::string loadError(const std::string& camera_model) {
+  const std::string path = writeScenario(camera_model);
+  std::string what;
+  try {
+    lfe::sim::loadScenario(path);
+  } catch (const std::exception& e) {
+    what = e.what();
+  }
+  std::remove(path.c_str());
+  return what;
+}
+}  // namespace
+
+// CAM-007: the scenario file's camera.model section: values, defaults, and errors naming the field.
+TEST(Scenario, CameraModelSection) {
+  const std::string path = writeScenario(
+      "{\"detectors\": 12000, \"line_rate_hz\": 10000, \"psi_x_rad\": [1e-4, 0, 0, 0],"
+      " \"psi_y_rad\": [-0.01, 1.6e-6, 0, 1e-20], \"gps_lever_arm_body_m\": [0.1, -0.2, -0.8]}");
+  const lfe::sim::Scenario s = lfe::sim::loadScenario(path);
+  std::remove(path.c_str());
+  LONGS_EQUAL(12000, s.camera_model.detectors);
+  DOUBLES_EQUAL(10000.0, s.camera_model.line_rate_hz, 0.0);
+  DOUBLES_EQUAL(1e-4, s.camera_model.psi_x_rad[0], 0.0);
+  DOUBLES_EQUAL(1.6e-6, s.camera_model.psi_y_rad[1], 0.0);
+  DOUBLES_EQUAL(1e-20, s.camera_model.psi_y_rad[3], 0.0);
+  CHECK(s.camera_model.gps_lever_arm_body_m == Vec3(0.1, -0.2, -0.8));
+  const std::string empty = writeScenario("{}");
+  const lfe::sim::Scenario d = lfe::sim::loadScenario(empty);
+  std::remove(empty.c_str());
+  const CameraModel dflt;
+  CHECK(d.camera_model.psi_y_rad == dflt.psi_y_rad && d.camera_model.detectors == 30000);
+
+  auto has = [](const std::string& what, const char* text) {
+    CHECK_TEXT(what.find(text) != std::string::npos, what.c_str());
+  };
+  has(loadError("{\"psi_y_rad\": [0.01, -1e-6, 0, 0]}"), "camera.model.psi_y_rad: must increase");
+  has(loadError("{\"psi_x_rad\": [0, 0, 0]}"), "camera.model.psi_x_rad: must be an array of 4 numbers");
+  has(loadError("{\"detectors\": 0}"), "camera.model.detectors: out of range");
+  has(loadError("{\"detectors\": 1.5}"), "camera.model.detectors: must be an integer");
+  has(loadError("{\"gps_lever_arm_body_m\": [0, 0, 30]}"), "camera.model.gps_lever_arm_body_m: out of range");
+  has(loadError("{\"line_rate_hz\": 0}"), "camera.model.line_rate_hz: out of range");
+  has(loadError("{\"psi_x_rad\": [0.6, 0, 0, 0]}"), "camera.model.psi_x_rad: |psi| must stay within 0.5 rad");
+}
