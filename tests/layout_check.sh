@@ -105,22 +105,24 @@ self_test() {
     fi
   }
   make_tree "$tmp/t"; expect 0 "" "a clean tree is refused"
-  make_tree "$tmp/t"; printf '#include "d/d.hpp"\n' >>"$tmp/t/ground/c/c.cpp"
-  expect 1 'ground/c/c.cpp:5: includes "d/d.hpp" = sim/d/d.hpp' "ground/ including a sim/ header is not found"
-  make_tree "$tmp/t"; printf '#include <d/d.hpp>\n' >>"$tmp/t/ground/c/c.hpp"
-  expect 1 'ground/c/c.hpp:2: includes "d/d.hpp" = sim/d/d.hpp' "an angle-bracket sim/ include is not found"
-  make_tree "$tmp/t"; printf '#include "../../sim/d/d.hpp"\n' >>"$tmp/t/ground/c/c.cpp"
-  expect 1 'no climbing out' "a relative path into sim/ is not found"
-  make_tree "$tmp/t"; printf '#include "c/c.hpp"\n' >>"$tmp/t/hal/b/b.hpp"
-  expect 1 'hal/b/b.hpp:2: includes "c/c.hpp" = ground/c/c.hpp' "hal/ including ground/ is not found"
-  make_tree "$tmp/t"; printf '#include "b/b.hpp"\n' >>"$tmp/t/fsw/a/a.hpp"
-  expect 1 'fsw/a/a.hpp:2: includes "b/b.hpp" = hal/b/b.hpp' "fsw/ including hal/ is not found"
-  make_tree "$tmp/t"; printf '#include "x/missing.hpp"\n' >>"$tmp/t/ground/c/c.cpp"
-  expect 1 'found under none of' "an include found nowhere is not reported"
-  make_tree "$tmp/t"; mkdir -p "$tmp/t/sim/c"; printf '#pragma once\n' >"$tmp/t/sim/c/c.hpp"
-  expect 1 'ambiguous: found under ground sim' "a path under two roots is not reported"
-  make_tree "$tmp/t"; printf 'target_link_libraries(y PRIVATE lfe_sim_core)\n' >>"$tmp/t/ground/CMakeLists.txt"
-  expect 1 'ground/CMakeLists.txt:2: links or names "lfe_sim_core"' "ground/ linking a sim/ library is not found"
+  # Each case: the file a line is appended to (created if new) | the line | the report expected |
+  # what it checks.
+  local cases=(
+    'ground/c/c.cpp|#include "d/d.hpp"|ground/c/c.cpp:5: includes "d/d.hpp" = sim/d/d.hpp|ground/ including a sim/ header'
+    'ground/c/c.hpp|#include <d/d.hpp>|ground/c/c.hpp:2: includes "d/d.hpp" = sim/d/d.hpp|an angle-bracket sim/ include'
+    'ground/c/c.cpp|#include "../../sim/d/d.hpp"|no climbing out|a relative path into sim/'
+    'hal/b/b.hpp|#include "c/c.hpp"|hal/b/b.hpp:2: includes "c/c.hpp" = ground/c/c.hpp|hal/ including ground/'
+    'fsw/a/a.hpp|#include "b/b.hpp"|fsw/a/a.hpp:2: includes "b/b.hpp" = hal/b/b.hpp|fsw/ including hal/'
+    'ground/c/c.cpp|#include "x/missing.hpp"|found under none of|an include found nowhere'
+    'sim/c/c.hpp|#pragma once|ambiguous: found under ground sim|a path under two roots'
+    'ground/CMakeLists.txt|target_link_libraries(y PRIVATE lfe_sim_core)|ground/CMakeLists.txt:2: links or names "lfe_sim_core"|ground/ linking a sim/ library'
+  )
+  local c file text pattern what
+  for c in "${cases[@]}"; do
+    IFS='|' read -r file text pattern what <<<"$c"
+    make_tree "$tmp/t"; mkdir -p "$(dirname "$tmp/t/$file")"; printf '%s\n' "$text" >>"$tmp/t/$file"
+    expect 1 "$pattern" "$what is not found"
+  done
   # A copy of the real fsw/, hal/, ground/ and sim/: clean, then with one sim/ include planted in a
   # real ground source.
   rm -rf "$tmp/t"; mkdir -p "$tmp/t"

@@ -27,7 +27,7 @@ std::string numbers(const double* x, int n) {
 
 CameraModel readCameraFile(const std::string& path) {
   LineReader in(path, "camera file");
-  if (in.keyed("format", 1)[0] != kFormat) in.fail("format", std::string("must be ") + kFormat);
+  in.format(kFormat);
   CameraModel m;
   const long long detectors = in.integer(in.keyed(kFields[0], 1)[0], kFields[0]);
   m.detectors = detectors > INT_MAX ? INT_MAX : (detectors < INT_MIN ? INT_MIN : static_cast<int>(detectors));

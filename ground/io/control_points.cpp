@@ -30,16 +30,15 @@ void writeControlPoints(const std::string& path, const ControlPointFile& f) {
 ControlPointFile readControlPoints(const std::string& path) {
   LineReader in(path, "control points");
   ControlPointFile f;
-  if (in.keyed("format", 1)[0] != kFormat) in.fail("format", std::string("must be ") + kFormat);
+  in.format(kFormat);
   f.site = in.keyed("site", 1)[0];
   f.pass_id = in.keyed("pass_id", 1)[0];
   f.t0_gps_s = in.number(in.keyed("t0_gps_s", 1)[0], "t0_gps_s");
   f.line_rate_hz = in.number(in.keyed("line_rate_hz", 1)[0], "line_rate_hz");
   if (!(f.line_rate_hz > 0.0)) in.fail("line_rate_hz", "must be positive");
-  const long long count = in.integer(in.keyed("points", 1)[0], "points");
+  const long long count = in.count("points");
+  const std::vector<std::string> names = in.columns(kColumns);
   std::string line;
-  if (!in.next(line) || line != kColumns) in.fail("", std::string("expected the column header ") + kColumns);
-  const char* const names[7] = {"id", "lat_deg", "lon_deg", "h_m", "line", "sample", "truth_outlier"};
   while (in.next(line)) {
     if (line.empty()) continue;
     const std::vector<std::string> c = splitCells(line);

@@ -44,6 +44,18 @@ std::vector<std::string> LineReader::keyed(const std::string& key, size_t n) {
   return cells;
 }
 
+void LineReader::format(const std::string& format) {
+  if (keyed("format", 1)[0] != format) fail("format", "must be " + format);
+}
+
+long long LineReader::count(const std::string& key) { return integer(keyed(key, 1)[0], key); }
+
+std::vector<std::string> LineReader::columns(const std::string& header) {
+  std::string line;
+  if (!next(line) || line != header) fail("", "expected the column header " + header);
+  return splitCells(header);
+}
+
 void LineReader::expectEnd(const std::string& after) {
   std::string line;
   while (next(line)) {

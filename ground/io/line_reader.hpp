@@ -23,6 +23,12 @@ class LineReader {
   // The next line "key,value,..." with exactly n values (n = 0: one or more); returns the values.
   // Fails naming the key when the line is missing, has another key or another count.
   std::vector<std::string> keyed(const std::string& key, size_t n);
+  // The first line "format,<format>": fails unless it names exactly that format.
+  void format(const std::string& format);
+  // The next line "key,<n>" with n a decimal integer: the count of records that follow.
+  long long count(const std::string& key);
+  // The next line, which must be exactly the column header; returns the column names.
+  std::vector<std::string> columns(const std::string& header);
   // Fails unless only empty lines are left.
   void expectEnd(const std::string& after);
 

@@ -69,12 +69,11 @@ void Orbit::at(double t_epoch, double dt_s, Vec3& r, Vec3& v) const {
 
 Orbit readOrbitFile(const std::string& path) {
   LineReader in(path, "orbit file");
-  if (in.keyed("format", 1)[0] != kFormat) in.fail("format", std::string("must be ") + kFormat);
+  in.format(kFormat);
   if (in.keyed("frame", 1)[0] != kFrame) in.fail("frame", std::string("must be ") + kFrame);
-  const long long count = in.integer(in.keyed("rows", 1)[0], "rows");
+  const long long count = in.count("rows");
+  const std::vector<std::string> names = in.columns(kColumns);
   std::string line;
-  if (!in.next(line) || line != kColumns) in.fail("", std::string("expected the column header ") + kColumns);
-  const std::vector<std::string> names = splitCells(kColumns);
   std::vector<OrbitRow> rows;
   std::vector<int> lines;
   while (in.next(line)) {

@@ -18,11 +18,10 @@ constexpr char kColumns[] = "site,t_centre_gps_s,roll_deg,t_begin_gps_s,t_end_gp
 
 std::vector<PlannedManoeuvre> readPlanFile(const std::string& path) {
   LineReader in(path, "plan file");
-  if (in.keyed("format", 1)[0] != kFormat) in.fail("format", std::string("must be ") + kFormat);
-  const long long count = in.integer(in.keyed("manoeuvres", 1)[0], "manoeuvres");
+  in.format(kFormat);
+  const long long count = in.count("manoeuvres");
+  const std::vector<std::string> names = in.columns(kColumns);
   std::string line;
-  if (!in.next(line) || line != kColumns) in.fail("", std::string("expected the column header ") + kColumns);
-  const std::vector<std::string> names = splitCells(kColumns);
   std::vector<PlannedManoeuvre> plan;
   while (in.next(line)) {
     if (line.empty()) continue;

@@ -21,6 +21,9 @@ namespace lfe::test {
 
 constexpr double kArcsecPerRad = 648000.0 / M_PI;
 
+// A fresh directory for one test's recording.
+inline std::string recordingDir() { return tempDir("lfe-ground"); }
+
 inline void removeDir(const std::string& dir) {
   if (std::system(("rm -rf '" + dir + "'").c_str()) != 0) throw std::runtime_error("cannot remove " + dir);
 }

@@ -24,15 +24,7 @@
 
 namespace {
 
-using lfe::test::kArcsecPerRad;
-using lfe::test::kFitted;
-using lfe::test::orbitPeriod;
-using lfe::test::packetStarts;
-using lfe::test::removeDir;
-using lfe::test::scenario;
-using lfe::test::seriesOptions;
-using lfe::test::spit;
-std::string tempDir() { return lfe::test::tempDir("lfe-ground"); }
+using namespace lfe::test;
 
 struct Fitted {
   lfe::sim::InternalSeries series;
@@ -99,7 +91,7 @@ TEST_GROUP(InternalFit){};
 // INT-001: noiseless whole orbits: the fit gives back the truth's own coefficients (model-true,
 // M = 8) for every mode set; and with M selected, M = kLfeHarmonics and the first harmonics agree.
 TEST(InternalFit, NoiselessRecoversTrueModel) {
-  const std::string dir = tempDir();
+  const std::string dir = recordingDir();
   const lfe::sim::SimpleScenario s = scenario(3.0, 0.0, 0.0, 5);
   lfe::sim::writeSimpleScenario(s, dir);
   const lfe::CoefficientTable truth = lfe::sim::trueTable(s, 1);
@@ -134,7 +126,7 @@ TEST(InternalFit, NoiselessRecoversTrueModel) {
 // outliers removed, the fit unchanged by them), INT-004 (M selection picks the injected
 // harmonic count on held-out orbits).
 TEST(InternalFit, NoisyFitWithinCovarianceOutliersRemovedMSelected) {
-  const std::string dir = tempDir();
+  const std::string dir = recordingDir();
   const lfe::sim::SimpleScenario s = scenario(3.0, 1.5, 10.0, 6);
   lfe::sim::writeSimpleScenario(s, dir);
   const lfe::CoefficientTable truth = lfe::sim::trueTable(s, 1);
@@ -188,7 +180,7 @@ TEST(InternalFit, NoisyFitWithinCovarianceOutliersRemovedMSelected) {
 // < 0.01" (M forced 8), and with noise as close as the truth's own table does (one orbit each,
 // M forced: the selection has its own test).
 TEST(InternalFit, BoardAppliesFittedModel) {
-  const std::string dir = tempDir();
+  const std::string dir = recordingDir();
   lfe::sim::SimpleScenario s = scenario(1.0, 0.0, 0.0, 7);
   s.outages = {{0, 600, 1200}, {1, 2000, 2600}, {2, 4000, 4600}};  // every two-head mode too
   lfe::sim::writeSimpleScenario(s, dir);
@@ -206,7 +198,7 @@ TEST(InternalFit, BoardAppliesFittedModel) {
   CHECK(without.rms_arcsec > 10.0);
   for (int m : {3, 5, 6, 7}) CHECK(with.rows_by_mode[m] > 0);
 
-  const std::string noisy = tempDir();
+  const std::string noisy = recordingDir();
   s.noise_cross_arcsec = 1.5;
   s.noise_roll_arcsec = 10.0;
   lfe::sim::writeSimpleScenario(s, noisy);
@@ -225,7 +217,7 @@ TEST(InternalFit, BoardAppliesFittedModel) {
 // mode is the reference's datum: the AC pair frame of the true deformed heads (noiseless,
 // M forced 8), to < 0.01" in each mode.
 TEST(InternalFit, EveryModeOntoAnotherReference) {
-  const std::string dir = tempDir();
+  const std::string dir = recordingDir();
   lfe::sim::SimpleScenario s = scenario(1.0, 0.0, 0.0, 8);
   s.outages = {{0, 600, 900}, {1, 1200, 1500}, {2, 1800, 2100}, {1, 2400, 2700}, {2, 2400, 2700},
                {0, 3000, 3300}, {2, 3000, 3300}, {0, 3600, 3900}, {1, 3600, 3900}};  // every mode

@@ -30,15 +30,6 @@ using lfe::test::cameraOf;
 constexpr double kStart = 1400000000.0;
 constexpr double kScene = kStart + 10.0;
 
-// A nadir scenario without sites (the truth pose of the tests).
-lfe::sim::Scenario nadirScenario(double u0_deg) {
-  lfe::sim::Scenario s;
-  s.t_start_gps_s = kStart;
-  s.days = 0.02;
-  s.u0_deg = u0_deg;
-  return s;
-}
-
 double angleArcsec(const Quat& a, const Quat& b) { return a.angularDistance(b) / lfe::sim::kArcsecHost; }
 
 }  // namespace
@@ -51,7 +42,10 @@ TEST_GROUP(BoardPose){};
 // (the scenes sit in the hold, where the roll is constant).
 TEST(BoardPose, InterpolatesBetweenRows) {
   {
-    const lfe::sim::ScenarioModel m(nadirScenario(0.0));
+    lfe::sim::Scenario nadir;  // no sites: the truth pose stays at nadir
+    nadir.t_start_gps_s = kStart;
+    nadir.days = 0.02;
+    const lfe::sim::ScenarioModel m(nadir);
     const PoseFunction truth = lfe::sim::truthPose(m);
     const lfe::sim::BoardAttitude att(boardRows(truth, kScene - 2.0, kScene + 2.0));
     const PoseFunction board = lfe::sim::boardPose(att, truth);

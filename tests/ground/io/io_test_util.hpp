@@ -5,6 +5,7 @@
 #include <fstream>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "support/files.hpp"
 
@@ -27,6 +28,25 @@ inline std::string replaced(std::string text, const std::string& from, const std
   const auto at = text.find(from);
   if (at == std::string::npos) throw std::logic_error("'" + from + "' not in the text");
   return text.replace(at, from.size(), to);
+}
+
+// A text a reader must refuse, and how its error goes on after "<what> '<path>' ".
+struct Refusal {
+  std::string text, expected;
+};
+
+// Writes each case's text to dir/bad.csv and reads it: "" if every one is refused with an error
+// that starts "<what> '<dir>/bad.csv' <expected>", else what the first other one said.
+inline std::string checkRefusals(const std::string& dir, const std::string& what,
+                                 const std::function<void(const std::string&)>& read, const std::vector<Refusal>& cases) {
+  const std::string path = dir + "/bad.csv";
+  for (const Refusal& c : cases) {
+    writeText(path, c.text);
+    const std::string e = errorOf([&] { read(path); });
+    const std::string want = what + " '" + path + "' " + c.expected;
+    if (e.rfind(want, 0) != 0) return "expected: " + want + "\n     got: " + (e.empty() ? "no error" : e);
+  }
+  return "";
 }
 
 }  // namespace lfe::test

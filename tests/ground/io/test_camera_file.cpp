@@ -9,14 +9,7 @@
 // CppUTest last: its leak-detection macros redefine new for what follows.
 #include <CppUTest/TestHarness.h>
 
-namespace {
-
-using lfe::test::errorOf;
-using lfe::test::replaced;
-using lfe::test::slurp;
-using lfe::test::writeText;
-
-}  // namespace
+using namespace lfe::test;
 
 TEST_GROUP(CameraFile) {
   std::string dir;
@@ -54,9 +47,8 @@ TEST(CameraFile, RefusalsNameFileLineAndField) {
   lfe::sim::writeCameraFile(path, lfe::sim::CameraModel{});
   const std::string good = slurp(path);
   const std::string psi_y = good.substr(good.find("psi_y_rad,"), good.find('\n', good.find("psi_y_rad,")) - good.find("psi_y_rad,"));
-  const struct {
-    std::string text, expected;
-  } cases[] = {
+  const auto read = [](const std::string& path) { lfe::sim::readCameraFile(path); };
+  const std::string failed = checkRefusals(dir, "camera file", read, {
       {replaced(good, "lfe-camera-1", "lfe-camera-2"), "line 1 (format): must be lfe-camera-1"},
       {replaced(good, "detectors,30000", "detectors,0"), "line 2 (detectors): out of range [1, 200000]"},
       {replaced(good, "detectors,30000", "detectors,3e4"), "line 2 (detectors): not an integer: '3e4'"},
@@ -70,12 +62,7 @@ TEST(CameraFile, RefusalsNameFileLineAndField) {
       {replaced(good, "gps_lever_arm_body_m", "lever_arm"), "line 6 (gps_lever_arm_body_m): expected 'gps_lever_arm_body_m,...'"},
       {good.substr(0, good.find("psi_x_rad")), "line 4 (psi_x_rad): missing"},
       {good + "extra,1\n", "line 7: unexpected line after gps_lever_arm_body_m"},
-  };
-  for (const auto& c : cases) {
-    writeText(dir + "/bad.csv", c.text);
-    const std::string e = errorOf([&] { lfe::sim::readCameraFile(dir + "/bad.csv"); });
-    const std::string want = "camera file '" + dir + "/bad.csv' " + c.expected;
-    CHECK_TRUE_TEXT(e.find(want) == 0, (want + " | got: " + e).c_str());
-  }
+  });
+  STRCMP_EQUAL("", failed.c_str());
   CHECK(errorOf([&] { lfe::sim::readCameraFile(dir + "/none.csv"); }).find("cannot open camera file") == 0);
 }

@@ -13,10 +13,7 @@ namespace {
 
 using lfe::sim::ControlPoint;
 using lfe::sim::ControlPointFile;
-using lfe::test::errorOf;
-using lfe::test::replaced;
-using lfe::test::slurp;
-using lfe::test::writeText;
+using namespace lfe::test;
 
 // 20 points spread over a 2 s image at Lhasa, two of them flagged as injected outliers.
 ControlPointFile twentyPoints() {
@@ -65,9 +62,8 @@ TEST(ControlPoints, FileRoundTrip) {
   CHECK(slurp(path) == slurp(dir + "/again.csv"));
 
   const std::string good = slurp(path);
-  const struct {
-    std::string text, expected;
-  } cases[] = {
+  const auto read = [](const std::string& path) { lfe::sim::readControlPoints(path); };
+  const std::string failed = checkRefusals(dir, "control points", read, {
       {replaced(good, "lfe-gcp-1", "lfe-gcp-0"), "line 1 (format): must be lfe-gcp-1"},
       {good.substr(0, good.find("pass_id")), "line 3 (pass_id): missing"},
       {replaced(good, "line_rate_hz,14140", "line_rate_hz,-1"), "line 5 (line_rate_hz): must be positive"},
@@ -75,13 +71,8 @@ TEST(ControlPoints, FileRoundTrip) {
       {replaced(good, ",1414.250000,", ",1414.25x,"), "line 9 (line): not a finite number: '1414.25x'"},
       {replaced(good, ",1414.250000,", ",1414.25,1,"), "line 9: expected 7 columns, found 8"},
       {replaced(good, "0\n3,", "2\n3,"), "line 9 (truth_outlier): must be 0 or 1"},
-  };
-  for (const auto& c : cases) {
-    writeText(dir + "/bad.csv", c.text);
-    const std::string e = errorOf([&] { lfe::sim::readControlPoints(dir + "/bad.csv"); });
-    const std::string want = "control points '" + dir + "/bad.csv' " + c.expected;
-    CHECK_TRUE_TEXT(e.find(want) == 0, (want + " | got: " + e).c_str());
-  }
+  });
+  STRCMP_EQUAL("", failed.c_str());
   writeText(dir + "/bad.csv", replaced(good, "points,20", "points,21"));
   CHECK(errorOf([&] { lfe::sim::readControlPoints(dir + "/bad.csv"); }).find("'points' says 21, the file holds 20") !=
         std::string::npos);

@@ -18,10 +18,7 @@ namespace {
 using lfe::Vec3;
 using lfe::sim::Orbit;
 using lfe::sim::OrbitRow;
-using lfe::test::errorOf;
-using lfe::test::replaced;
-using lfe::test::slurp;
-using lfe::test::writeText;
+using namespace lfe::test;
 
 constexpr double kT0 = 1400000000.0;
 constexpr double kA = 6868137.0;                   // 490 km
@@ -103,9 +100,8 @@ TEST(OrbitFile, RoundTripAndRefusals) {
   }
   const std::string good = slurp(path);
   const std::string row6 = good.substr(good.find("1400000050.000000"), 17);
-  const struct {
-    std::string text, expected;
-  } cases[] = {
+  const auto read = [](const std::string& path) { lfe::sim::readOrbitFile(path); };
+  const std::string failed = checkRefusals(dir, "orbit file", read, {
       {replaced(good, "lfe-orbit-1", "lfe-orbit-0"), "line 1 (format): must be lfe-orbit-1"},
       {replaced(good, "frame,GCRS", "frame,ITRF"), "line 2 (frame): must be GCRS"},
       {replaced(good, "rows,12", "rows,many"), "line 3 (rows): not an integer: 'many'"},
@@ -114,13 +110,8 @@ TEST(OrbitFile, RoundTripAndRefusals) {
       {replaced(good, row6, "1400000150.000000"), "line 10 (t_gps_s): a step of 110 s, longer than 60 s"},
       {replaced(good, row6 + ",", row6 + ",inf"), "line 10 (x_m): not a finite number"},
       {replaced(good, row6 + ",", row6 + ",1,"), "line 10: expected 7 columns, found 8"},
-  };
-  for (const auto& c : cases) {
-    writeText(dir + "/bad.csv", c.text);
-    const std::string e = errorOf([&] { lfe::sim::readOrbitFile(dir + "/bad.csv"); });
-    const std::string want = "orbit file '" + dir + "/bad.csv' " + c.expected;
-    CHECK_TRUE_TEXT(e.find(want) == 0, (want + " | got: " + e).c_str());
-  }
+  });
+  STRCMP_EQUAL("", failed.c_str());
   writeText(dir + "/bad.csv", replaced(good, "rows,12", "rows,13"));
   CHECK(errorOf([&] { lfe::sim::readOrbitFile(dir + "/bad.csv"); }).find("'rows' says 13, the file holds 12") !=
         std::string::npos);

@@ -14,10 +14,7 @@
 namespace {
 
 using lfe::sim::PlannedManoeuvre;
-using lfe::test::errorOf;
-using lfe::test::replaced;
-using lfe::test::slurp;
-using lfe::test::writeText;
+using namespace lfe::test;
 
 std::vector<PlannedManoeuvre> twoPasses() {
   return {{"Beijing", 1400036243.1888194, -19.57 * lfe::sim::kDegHost, 1400036204.14, 1400036282.2374377, 40.0},
@@ -61,9 +58,8 @@ TEST(PlanFile, RefusalsNameFileLineAndField) {
       "Sanya,1400036591.5662293,38.24,1400036540.0728593,1400036643.0595994,40\n";
   writeText(dir + "/good.csv", good);
   CHECK_EQUAL(2u, lfe::sim::readPlanFile(dir + "/good.csv").size());
-  const struct {
-    std::string text, expected;
-  } cases[] = {
+  const auto read = [](const std::string& path) { lfe::sim::readPlanFile(path); };
+  const std::string failed = checkRefusals(dir, "plan file", read, {
       {replaced(good, "lfe-plan-1", "lfe-plan"), "line 1 (format): must be lfe-plan-1"},
       {replaced(good, "manoeuvres,2", "manoeuvres,two"), "line 2 (manoeuvres): not an integer"},
       {replaced(good, ",hold_s", ""), "line 3: expected the column header"},
@@ -74,11 +70,6 @@ TEST(PlanFile, RefusalsNameFileLineAndField) {
       {replaced(good, ",1400036282.2374377,", ",1400036262,"), "line 4 (t_end_gps_s): before the hold ends"},
       {replaced(good, ",1400036540.0728593,", ",1400036280,"), "line 5 (t_begin_gps_s): before the previous manoeuvre ends"},
       {replaced(good, ",40\nSanya", ",-1\nSanya"), "line 4 (hold_s): must not be negative"},
-  };
-  for (const auto& c : cases) {
-    writeText(dir + "/bad.csv", c.text);
-    const std::string e = errorOf([&] { lfe::sim::readPlanFile(dir + "/bad.csv"); });
-    const std::string want = "plan file '" + dir + "/bad.csv' " + c.expected;
-    CHECK_TRUE_TEXT(e.find(want) == 0, (want + " | got: " + e).c_str());
-  }
+  });
+  STRCMP_EQUAL("", failed.c_str());
 }

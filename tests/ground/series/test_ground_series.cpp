@@ -21,20 +21,7 @@
 // CppUTest last: its leak-detection macros redefine new for what follows.
 #include <CppUTest/TestHarness.h>
 
-namespace {
-
-using lfe::test::kArcsecPerRad;
-using lfe::test::kFitted;
-using lfe::test::orbitPeriod;
-using lfe::test::packetStarts;
-using lfe::test::removeDir;
-using lfe::test::scenario;
-using lfe::test::seriesOptions;
-using lfe::test::spit;
-std::vector<uint8_t> slurp(const std::string& path) { return lfe::test::slurpBytes(path); }
-std::string tempDir() { return lfe::test::tempDir("lfe-ground"); }
-
-}  // namespace
+using namespace lfe::test;
 
 TEST_GROUP(GroundSeries){};
 
@@ -42,10 +29,10 @@ TEST_GROUP(GroundSeries){};
 // rejected with the board's reason (a far-future time tag by the board's time window), and the
 // epochs around them still form.
 TEST(GroundSeries, AccountsEveryPacket) {
-  const std::string dir = tempDir();
+  const std::string dir = recordingDir();
   lfe::sim::SimpleScenario s = scenario(0.1, 0.0, 0.0, 1);
   lfe::sim::writeSimpleScenario(s, dir);
-  std::vector<uint8_t> b = slurp(dir + "/telemetry.bin");
+  std::vector<uint8_t> b = slurpBytes(dir + "/telemetry.bin");
   const std::vector<size_t> starts = packetStarts(b);
   int damaged = 0;
   for (size_t k = 100; k < starts.size(); k += 500, ++damaged) b[starts[k] + 20] ^= 0x5A;  // CRC fails
@@ -85,9 +72,9 @@ TEST(GroundSeries, AccountsEveryPacket) {
 // GND-002: several files are processed in time order whatever order they are given in, and a
 // recording split in two gives the same epochs as the whole.
 TEST(GroundSeries, FilesInTimeOrder) {
-  const std::string dir = tempDir();
+  const std::string dir = recordingDir();
   lfe::sim::writeSimpleScenario(scenario(0.1, 1.0, 5.0, 2), dir);
-  const std::vector<uint8_t> b = slurp(dir + "/telemetry.bin");
+  const std::vector<uint8_t> b = slurpBytes(dir + "/telemetry.bin");
   const size_t cut = packetStarts(b)[2001];
   spit(dir + "/part1.bin", b.data(), cut);
   spit(dir + "/part2.bin", b.data() + cut, b.size() - cut);
@@ -109,7 +96,7 @@ TEST(GroundSeries, FilesInTimeOrder) {
 // GND-003: the datum conversion is the board's convention: the board's correction
 // applyDatumCorrection(q_j2000_from_mode, angles) gives the reference datum back.
 TEST(GroundSeries, DatumConversionIsWhatTheBoardApplies) {
-  const std::string dir = tempDir();
+  const std::string dir = recordingDir();
   lfe::sim::writeSimpleScenario(scenario(0.05, 0.0, 0.0, 3), dir);
   int checked = 0;
   lfe::sim::readGroundSeries(seriesOptions(dir), [&](const lfe::sim::GroundEpoch& e) {
@@ -133,7 +120,7 @@ TEST_GROUP(Detect){};
 // independently from the scenario's true head installations (angle of the deformed boresights
 // minus the nominal angle, Eigen atan2), and the dominant period is one orbit.
 TEST(Detect, ReproducesInjectedVariation) {
-  const std::string dir = tempDir();
+  const std::string dir = recordingDir();
   const lfe::sim::SimpleScenario s = scenario(3.0, 0.0, 0.0, 4);
   lfe::sim::writeSimpleScenario(s, dir);
   lfe::sim::DetectOptions o;
