@@ -415,7 +415,7 @@ int main(int argc, char** argv) {
   inv->add_option("--attitudes", ii.attitudes, "also write the per-window attitudes and covariances (CSV)");
   inv->add_option("--window", io.window_s, "[s] sub-window length; 0: the whole pass")->check(CLI::NonNegativeNumber)->capture_default_str();
   inv->add_option("--smooth-window", ii.smooth_window_s, "[s] with --replay: the board's attitude smoothed over this window "
-                  "around each pass, as evaluate does (default: the planned hold minus 2 s; 0: none)")->check(CLI::NonNegativeNumber);
+                  "around each pass, as lfe-sim evaluate does (default: the planned hold minus 2 s; 0: none)")->check(CLI::NonNegativeNumber);
   inv->add_flag("--no-smooth", ii.no_smooth, "with --replay: the board's attitude at the window's time, unsmoothed");
   inv->add_option("--reject-k", io.reject_k, "reject |residual| > k robust sigma")->check(CLI::Range(2.0, 100.0))->capture_default_str();
 

@@ -223,7 +223,8 @@ int main(int argc, char** argv) {
 
 #if LFE_SIM_HOST
   auto* generate = app.add_subcommand("generate", "write days of realistic recorded telemetry with truth "
-                                                  "from a scenario file (sim/scenarios/*.json)");
+                                                  "from a scenario file (sim/scenarios/*.json), and the ground's files for it "
+                                                  "(control points, camera, orbit, plan)");
   std::string g_scenario, g_out;
   double g_days = 0.0;
   int64_t g_seed = -1;
