@@ -15,7 +15,7 @@ else()
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(CPPUTEST REQUIRED IMPORTED_TARGET cpputest)
   set(LFE_CPPUTEST PkgConfig::CPPUTEST)
-  set(LFE_TEST_AREAS fsw hal sim)
+  set(LFE_TEST_AREAS fsw hal ground sim)
   set(LFE_TEST_HOST_ONLY "")
 endif()
 
@@ -46,7 +46,8 @@ function(lfe_add_runner area unit)
   if(LFE_CPPUTEST_PREFIX)
     target_link_libraries(${target} PRIVATE lfe_hal lfe_fsw ${LFE_CPPUTEST})
   else()
-    target_link_libraries(${target} PRIVATE lfe_sim_ground lfe_sim_core lfe_hal_host lfe_hal lfe_fsw ${LFE_CPPUTEST})
+    target_link_libraries(${target} PRIVATE lfe_sim_host lfe_sim_core lfe_ground_host lfe_ground_core lfe_hal_host
+                                            lfe_hal lfe_fsw ${LFE_CPPUTEST})
   endif()
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
   target_compile_definitions(${target} PRIVATE
@@ -72,12 +73,12 @@ foreach(area IN LISTS LFE_TEST_AREAS)
   endforeach()
 endforeach()
 
-# Real GRACE-FO products for tests/sim/gracefo (outside the repository; the test says when it
+# Real GRACE-FO products for tests/ground/import (outside the repository; the test says when it
 # skips them). Overridden at run time by the environment variable LFE_SHARED_DATA.
 set(LFE_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "shared test data (holds gracefo-2023-06-01/); never copied into the repository")
-if(TARGET test_sim_gracefo)
-  target_compile_definitions(test_sim_gracefo PRIVATE LFE_SHARED_DATA_DIR="${LFE_SHARED_DATA_DIR}")
+if(TARGET test_ground_import)
+  target_compile_definitions(test_ground_import PRIVATE LFE_SHARED_DATA_DIR="${LFE_SHARED_DATA_DIR}")
 endif()
 
 # Non-CppUTest checks (heap counting, symbol audit, golden replay) are added below as they exist.

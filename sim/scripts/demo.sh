@@ -6,7 +6,7 @@
 #   (5, 6, 8, 9, 10: every one of the nine sites) without and with the full table -> report: every
 #   mode's datum against the reference datum (truth), mode-switch jumps, the board's
 #   reference-datum attitude against truth, positioning of the held-out scenes before/after
-#   (lfe-ground evaluate) -> the full table uplinked mid-pass.
+#   (lfe-sim evaluate) -> the full table uplinked mid-pass.
 # Writes build/demo/report.json and the plots into build/demo/.
 set -euo pipefail
 build=${1:-build/host}
@@ -61,9 +61,11 @@ in_days() {  # the gcp files whose pass lies on one of the given days
 mapfile -t fit_gcp < <(in_days "${fit_days[@]}")
 mapfile -t fit_replays < <(for d in "${fit_days[@]}"; do printf -- '--replay\n%s/replay-internal-%02d.csv\n' "$out" "$d"; done)
 mapfile -t fit_truths < <(for d in "${fit_days[@]}"; do printf -- '--truth\n%s/truth/day-%02d.csv\n' "$gen" "$d"; done)
-"$bin/lfe-ground" invert-attitude --scenario "$scenario" --days "$days" "${fit_gcp[@]}" "${fit_replays[@]}" \
+# the ground's own files as generate writes them (camera, precise orbit, plan), no scenario
+ground_files=(--camera "$gen/camera.csv" --orbit "$gen/orbit.csv" --plan "$gen/manoeuvres.csv")
+"$bin/lfe-ground" invert-attitude "${ground_files[@]}" "${fit_gcp[@]}" "${fit_replays[@]}" \
   --out "$out/series-external-replay.csv" >"$out/invert-replay.txt" &
-"$bin/lfe-ground" invert-attitude --scenario "$scenario" --days "$days" "${fit_gcp[@]}" "${fit_truths[@]}" \
+"$bin/lfe-ground" invert-attitude "${ground_files[@]}" "${fit_gcp[@]}" "${fit_truths[@]}" \
   --out "$out/series-external-truth.csv" >"$out/invert-truth.txt" &
 wait  # the two cores: the board's reference and the truth's (for the report's comparison) together
 grep -c ' used, ' "$out/invert-replay.txt" | sed 's/^/   windows inverted: /'
@@ -97,14 +99,14 @@ for name in without internal; do
   "$bin/lfe-sim" compare --reference --truth "$day_truth" --replay "$out/replay-$name-$hd.csv" --json >"$out/replay-$name.error.json"
 done
 cp "$out/replay-internal.error.json" "$out/replay-with.error.json"
-"$bin/lfe-ground" evaluate-internal "${truths[@]}" --model "$out/model-internal.json" \
+"$bin/lfe-sim" evaluate-internal "${truths[@]}" --model "$out/model-internal.json" \
   >"$out/internal-eval.json" 2> >(sed 's/^/   /' >&2)
 wait
 stamp
-echo "   lfe-ground evaluate: positioning of the held-out scenes (ground attitude smoothing, default window)"
-"$bin/lfe-ground" evaluate --scenario "$scenario" "${ev_without[@]}" "${ev_with[@]}" --days "${held_days[@]}" \
+echo "   lfe-sim evaluate: positioning of the held-out scenes (ground attitude smoothing, default window)"
+"$bin/lfe-sim" evaluate --scenario "$scenario" "${ev_without[@]}" "${ev_with[@]}" --days "${held_days[@]}" \
   --no-smooth --out "$out/evaluate-unsmoothed" >"$out/evaluate-unsmoothed.txt" &
-"$bin/lfe-ground" evaluate --scenario "$scenario" "${ev_without[@]}" "${ev_with[@]}" --days "${held_days[@]}" \
+"$bin/lfe-sim" evaluate --scenario "$scenario" "${ev_without[@]}" "${ev_with[@]}" --days "${held_days[@]}" \
   --out "$out/evaluate" | sed 's/^/   /'
 wait
 tail -1 "$out/evaluate-unsmoothed.txt" | sed 's/^/   unsmoothed (--no-smooth): /'

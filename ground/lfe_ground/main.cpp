@@ -1,0 +1,515 @@
+// lfe-ground: the ground segment's tools, on downlinked telemetry and the ground's own files.
+//   lfe-ground detect --telemetry FILE [--telemetry FILE ...] --mission M.json --out DIR [--rate HZ]
+//   lfe-ground fit-internal --telemetry FILE [...] --mission M.json --out MODEL.json [options]
+//   lfe-ground table build --internal MODEL.json [--external MODEL.json] --table-id N
+//                          --valid-from GPS_S --valid-until GPS_S [--created GPS_S] --out TABLE.bin
+//   lfe-ground table show TABLE.bin
+//   lfe-ground fit-external --series SERIES.csv [...] --out MODEL.json [--report R.json] [--plots DIR]
+//   lfe-ground invert-attitude --camera C.csv --orbit O.csv --plan P.csv --gcp FILE [--gcp FILE ...]
+//                              (--replay R.csv ... | --truth day-NN.csv ...) --out SERIES.csv [--window S]
+//   lfe-ground table from-dump --tm TM.bin --out TABLE.bin
+//   lfe-ground uplink --table TABLE.bin --out TC.bin [--activate-at GPS_S] [--dump-at GPS_S]
+//   lfe-ground import-gracefo --data DIR --satellite C|D --out DIR
+// Tables are encoded and validated by fsw's own codec (fsw/table): what build writes is exactly
+// what the board accepts, and show checks it the way the board does.
+#include <algorithm>
+#include <cinttypes>
+#include <cmath>
+#include <memory>
+#include <cstdio>
+#include <exception>
+#include <functional>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "commanding/uplink.hpp"
+#include "fit/external_fit.hpp"
+#include "fit/internal_fit.hpp"
+#include "geometry/frames.hpp"
+#include "geometry/geometry.hpp"
+#include "import/gracefo_import.hpp"
+#include "inversion/attitude_inversion.hpp"
+#include "inversion/attitude_smoothing.hpp"
+#include "inversion/board_pose.hpp"
+#include "io/camera_file.hpp"
+#include "io/file_io.hpp"
+#include "io/mission.hpp"
+#include "io/model_file.hpp"
+#include "io/orbit_file.hpp"
+#include "io/plan_file.hpp"
+#include "series/detect.hpp"
+#include "table/table.hpp"
+
+namespace {
+
+const char* const kPairNames[3] = {"AB", "AC", "BC"};
+const char* const kAxisNames[3] = {"yaw", "roll", "pitch"};
+
+int build(const std::string& internal, const std::string& external, unsigned table_id, double from,
+          double until, double created, const std::string& out) {
+  lfe::CoefficientTable t{};
+  if (!internal.empty()) {
+    t = lfe::sim::loadModelFile(internal);
+    t.set_mask = static_cast<uint8_t>(t.set_mask & ~(1u << static_cast<unsigned>(lfe::SetId::Ext)));
+  }
+  if (!external.empty()) {
+    const lfe::CoefficientTable e = lfe::sim::loadModelFile(external);
+    const unsigned ext = 1u << static_cast<unsigned>(lfe::SetId::Ext);
+    if (!(e.set_mask & ext)) throw std::runtime_error("'" + external + "' has no Ext set");
+    if (internal.empty()) {
+      t = e;
+      t.set_mask = static_cast<uint8_t>(ext);
+    } else {
+      if (e.phase_source != t.phase_source || e.reference != t.reference || e.t0_gps_s != t.t0_gps_s ||
+          e.omega0_rad_s != t.omega0_rad_s) {
+        throw std::runtime_error("internal and external models differ in phase or reference: one table has one of each");
+      }
+      // One M per table: the smaller model's harmonics above its own M are zero (exactly the same
+      // model; loadModelFile leaves them 0).
+      t.harmonics = std::max(t.harmonics, e.harmonics);
+      t.sets[static_cast<int>(lfe::SetId::Ext)] = e.sets[static_cast<int>(lfe::SetId::Ext)];
+      t.set_mask = static_cast<uint8_t>(t.set_mask | ext);
+      t.ext_cover_start_rad = e.ext_cover_start_rad;
+      t.ext_cover_length_rad = e.ext_cover_length_rad;
+    }
+  }
+  if (internal.empty() && external.empty()) throw std::runtime_error("give --internal and/or --external");
+  t.table_id = static_cast<uint16_t>(table_id);
+  t.valid_from_gps_s = static_cast<uint32_t>(from);
+  t.valid_until_gps_s = static_cast<uint32_t>(until);
+  t.created_gps_s = static_cast<uint32_t>(created >= 0.0 ? created : from);
+  uint8_t img[lfe::kMaxTableImageSize];
+  const size_t n = lfe::encodeTable(t, img, sizeof img);
+  if (n == 0) throw std::runtime_error("the table codec refused the table (harmonics out of range)");
+  lfe::CoefficientTable check{};
+  const lfe::TableStatus st = lfe::decodeTable(img, n, check);
+  if (st != lfe::TableStatus::Ok) {
+    throw std::runtime_error(std::string("the table would be rejected on board: ") + lfe::tableStatusName(st));
+  }
+  std::ofstream f(out, std::ios::binary | std::ios::trunc);
+  f.write(reinterpret_cast<const char*>(img), static_cast<std::streamsize>(n));
+  if (!f) throw std::runtime_error("cannot write '" + out + "'");
+  std::fprintf(stderr, "table build: %s, %zu bytes, table id %u, M = %u, reference %s, valid [%" PRIu32 ", %" PRIu32 ")\n",
+               out.c_str(), n, table_id, static_cast<unsigned>(t.harmonics), kPairNames[static_cast<int>(t.reference)],
+               t.valid_from_gps_s, t.valid_until_gps_s);
+  return 0;
+}
+
+int fromDump(const std::string& tm_path, int table_id, bool inactive, const std::string& out) {
+  const std::vector<uint8_t> tm = lfe::sim::readBinaryFile(tm_path);
+  lfe::sim::DumpedTable d;
+  try {
+    d = lfe::sim::tableFromDumpTm(tm.data(), tm.size(), inactive, table_id);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("'" + tm_path + "': " + e.what());
+  }
+  lfe::CoefficientTable t{};
+  (void)lfe::decodeTable(d.image.data(), d.image.size(), t);  // validated by tableFromDumpTm
+  std::ofstream f(out, std::ios::binary | std::ios::trunc);
+  f.write(reinterpret_cast<const char*>(d.image.data()), static_cast<std::streamsize>(d.image.size()));
+  if (!f) throw std::runtime_error("cannot write '" + out + "'");
+  std::printf("table from-dump: %s, %zu bytes, table id %u (%s), M = %u, %d sets, valid [%" PRIu32 ", %" PRIu32
+              "), from %zu dump segments -> %s\n",
+              tm_path.c_str(), d.image.size(), static_cast<unsigned>(d.table_id), inactive ? "inactive buffer" : "active table",
+              static_cast<unsigned>(t.harmonics), lfe::setCount(t.set_mask), t.valid_from_gps_s, t.valid_until_gps_s,
+              d.packets, out.c_str());
+  return 0;
+}
+
+int show(const std::string& path) {
+  const std::vector<uint8_t> img = lfe::sim::readBinaryFile(path);
+  lfe::CoefficientTable t{};
+  const lfe::TableStatus st = lfe::decodeTable(img.data(), img.size(), t);
+  if (st != lfe::TableStatus::Ok) {
+    std::printf("%s: %zu bytes: REJECTED (%s) - the board would refuse this image\n", path.c_str(), img.size(),
+                lfe::tableStatusName(st));
+    return 1;
+  }
+  const uint32_t crc = img.size() >= 4 ? (static_cast<uint32_t>(img[img.size() - 4]) << 24) |
+                                             (static_cast<uint32_t>(img[img.size() - 3]) << 16) |
+                                             (static_cast<uint32_t>(img[img.size() - 2]) << 8) | img[img.size() - 1]
+                                       : 0;
+  std::printf("%s: %zu bytes, CRC-32 0x%08" PRIX32 " ok, all checks passed\n", path.c_str(), img.size(), crc);
+  std::printf("table id %u, created %" PRIu32 ", valid [%" PRIu32 ", %" PRIu32 ") s GPS\n",
+              static_cast<unsigned>(t.table_id), t.created_gps_s, t.valid_from_gps_s, t.valid_until_gps_s);
+  std::printf("reference %s, M = %u, phase %s", kPairNames[static_cast<int>(t.reference)],
+              static_cast<unsigned>(t.harmonics),
+              t.phase_source == lfe::PhaseSource::Time ? "time" : "argument of latitude");
+  if (t.phase_source == lfe::PhaseSource::Time) std::printf(" (t0 %.6f s, omega0 %.12g rad/s)", t.t0_gps_s, t.omega0_rad_s);
+  std::printf("\nexternal set observed over phase [start %.6f rad, length %.6f rad)\n", t.ext_cover_start_rad,
+              t.ext_cover_length_rad);
+  for (int k = 0; k < lfe::kSetCount; ++k) {
+    if (!((t.set_mask >> k) & 1u)) continue;
+    std::printf("set %s (arcsec: a0, then a_n b_n for n = 1..M)\n", lfe::sim::setName(static_cast<lfe::SetId>(k)));
+    for (int a = 0; a < 3; ++a) {
+      const lfe::AxisCoefficients& c = t.sets[k].axis[a];
+      std::printf("  %-5s %10.4f", kAxisNames[a], c.a0_arcsec);
+      for (int n = 0; n < t.harmonics; ++n) std::printf(" | %9.4f %9.4f", c.a_arcsec[n], c.b_arcsec[n]);
+      std::printf("\n");
+    }
+  }
+  return 0;
+}
+
+// Progress on stderr for long inputs: one line per 10 % when stderr is not a terminal.
+std::function<void(double)> progressReporter(const char* what, bool quiet) {
+  if (quiet) return {};
+  return [what, next = 0.1](double frac) mutable {
+    if (frac + 1e-9 >= next) {
+      std::fprintf(stderr, "%s: %3.0f %% read\n", what, 100.0 * frac);
+      next += 0.1;
+    }
+  };
+}
+
+lfe::sim::GroundSeriesOptions seriesOptions(const std::vector<std::string>& telemetry, const std::string& mission,
+                                            double rate_hz, const char* what, bool quiet) {
+  lfe::sim::GroundSeriesOptions o;
+  o.telemetry_paths = telemetry;
+  o.mission = lfe::sim::loadMission(mission);
+  o.rate_hz = rate_hz;
+  o.progress = progressReporter(what, quiet);
+  return o;
+}
+
+// invert-attitude: camera attitude per window of each control-point file (Wang et al. 2017, eq. 5),
+// then the series internal (reference) datum -> camera (docs/design/external-fit.md). The ground's
+// own inputs only: the camera file (interior orientation, GPS lever arm), the orbit file (the
+// precise orbit), the plan (the pass's hold and roll), the control points and the board's
+// attitude (or, for testing, the simulator's truth).
+struct InversionInputs {
+  std::string camera, orbit, plan;
+  std::vector<std::string> gcp, replay, truth;
+  std::string out, attitudes;
+  double smooth_window_s = -1.0;
+  bool no_smooth = false;
+};
+
+int invertAttitude(const InversionInputs& in, const lfe::sim::InversionOptions& o) {
+  if (in.replay.empty() == in.truth.empty()) throw std::runtime_error("give --replay or --truth (one of them)");
+  const lfe::sim::CameraModel camera = lfe::sim::readCameraFile(in.camera);
+  const lfe::sim::Orbit orbit = lfe::sim::readOrbitFile(in.orbit);
+  const std::vector<lfe::sim::PlannedManoeuvre> plan = lfe::sim::readPlanFile(in.plan);
+  // The default with --replay: the board's attitude smoothed over the pass's hold, as the
+  // positioning evaluation does (ground processing); --no-smooth or --smooth-window 0: unsmoothed.
+  const bool smooth = !in.replay.empty() && !in.no_smooth && in.smooth_window_s != 0.0;
+  struct Pass {
+    lfe::sim::ControlPointFile points;
+    const lfe::sim::PlannedManoeuvre* manoeuvre;
+    lfe::sim::SmoothingOptions smoothing;
+  };
+  std::vector<Pass> passes;  // every file checked first: a bad one fails before the large CSVs
+  for (const std::string& path : in.gcp) {
+    Pass p{lfe::sim::readControlPoints(path), nullptr, {}};
+    const lfe::sim::ControlPointFile& f = p.points;
+    if (f.line_rate_hz != camera.line_rate_hz) {
+      throw std::runtime_error("'" + path + "': line_rate_hz " + std::to_string(f.line_rate_hz) + " is not the camera's (" +
+                               std::to_string(camera.line_rate_hz) + " Hz in '" + in.camera + "')");
+    }
+    p.manoeuvre = lfe::sim::findManoeuvre(plan, f.site, f.t0_gps_s);
+    if (!p.manoeuvre) {
+      throw std::runtime_error("'" + path + "': '" + in.plan + "' plans no manoeuvre over " + f.site + " at this pass");
+    }
+    for (const lfe::sim::ControlPoint& c : f.points) {
+      const double t = f.t0_gps_s + c.line / f.line_rate_hz;
+      if (!p.manoeuvre->holds(t) || t < orbit.tBegin() || t > orbit.tEnd()) {
+        throw std::runtime_error("'" + path + "': point " + std::to_string(c.id) + " at " + std::to_string(t) +
+                                 " s GPS lies outside the planned hold over " + f.site + " or the orbit file's span");
+      }
+    }
+    if (smooth) {
+      p.smoothing.window_s = lfe::sim::smoothingWindow(p.manoeuvre->hold_s, in.smooth_window_s, false);
+      if (!(p.smoothing.window_s > 0.0)) {
+        throw std::runtime_error("'" + path + "': the planned hold over " + f.site + " is too short to smooth over "
+                                 "(give --no-smooth)");
+      }
+    }
+    passes.push_back(p);
+  }
+  const lfe::sim::EarthFrames frames(orbit.tBegin() - 3600.0, orbit.tEnd() + 3600.0);
+  const lfe::sim::PoseFunction orbit_pose = lfe::sim::orbitPose(orbit);
+  // The reference-datum attitude: the board's smoothed (default with --replay), the board's as the
+  // replay gives it, or the truth's.
+  const lfe::sim::ReferenceAttitude ref = smooth ? lfe::sim::ReferenceAttitude{}
+                                          : in.replay.empty() ? lfe::sim::loadReferenceFromTruth(in.truth)
+                                                              : lfe::sim::loadReferenceFromReplay(in.replay);
+  const lfe::sim::BoardAttitude board_att =
+      smooth ? lfe::sim::BoardAttitude::fromReplayCsvs(in.replay) : lfe::sim::BoardAttitude({});
+  const lfe::sim::PoseFunction board_pose = lfe::sim::boardPose(board_att, orbit_pose);
+  std::vector<lfe::sim::DatumSample> series;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> af(nullptr, &std::fclose);
+  if (!in.attitudes.empty()) {
+    af.reset(std::fopen(in.attitudes.c_str(), "wb"));
+    if (!af) throw std::runtime_error("cannot write '" + in.attitudes + "'");
+    std::fprintf(af.get(), "site,pass_id,t_gps_s,qw,qx,qy,qz,cov_xx,cov_xy,cov_xz,cov_yy,cov_yz,cov_zz,used,rejected,"
+                           "rms_px,rms_as\n");
+  }
+  for (const Pass& pass : passes) {
+    const lfe::sim::ControlPointFile& f = pass.points;
+    lfe::sim::PoseFunction smoothed;
+    if (smooth) {
+      try {
+        smoothed = lfe::sim::smoothedPose(board_pose, orbit_pose, pass.manoeuvre->t_centre_gps_s, pass.smoothing);
+      } catch (const lfe::sim::BoardAttitudeUnavailable& e) {
+        std::printf("%s %s: no smoothed reference attitude (%s): left out of the series\n", f.site.c_str(),
+                    f.pass_id.c_str(), e.what());
+        continue;
+      }
+    }
+    // The plan's held roll turns the lever arm; the orbit gives the perspective centre's track.
+    const lfe::sim::PushbroomCamera cam(camera, lfe::sim::plannedPose(orbit, *pass.manoeuvre), frames, f.t0_gps_s);
+    for (const lfe::sim::WindowAttitude& w : lfe::sim::invertAttitude(f, cam, o)) {
+      if (!w.ok) {
+        std::printf("%s %s t %.3f: no attitude (%s)\n", f.site.c_str(), f.pass_id.c_str(), w.t_gps_s, w.why.c_str());
+        continue;
+      }
+      const lfe::Quat& q = w.q_gcrs_from_cam;
+      const double as2 = lfe::sim::kArcsecHost * lfe::sim::kArcsecHost;
+      std::printf("%s %s t %.3f: %d used, %d rejected (truth outliers %d rejected, %d kept), RMS %.3f px %.4f\", "
+                  "sigma x/y/z %.3f/%.3f/%.3f\"\n", f.site.c_str(), f.pass_id.c_str(), w.t_gps_s, w.used, w.rejected,
+                  w.truth_outliers_rejected, w.truth_outliers_kept, w.rms_px, w.rms_arcsec,
+                  std::sqrt(w.cov_rad2(0, 0) / as2), std::sqrt(w.cov_rad2(1, 1) / as2), std::sqrt(w.cov_rad2(2, 2) / as2));
+      if (af) {
+        const lfe::Mat3& c = w.cov_rad2;
+        std::fprintf(af.get(), "%s,%s,%.6f,%.17g,%.17g,%.17g,%.17g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%d,%.6f,%.6f\n",
+                     f.site.c_str(), f.pass_id.c_str(), w.t_gps_s, q.w(), q.x(), q.y(), q.z(), c(0, 0), c(0, 1), c(0, 2),
+                     c(1, 1), c(1, 2), c(2, 2), w.used, w.rejected, w.rms_px, w.rms_arcsec);
+      }
+      lfe::Quat q_ref;
+      if (smoothed) {
+        q_ref = smoothed(w.t_gps_s, 0.0).q_gcrs_from_body;
+      } else if (!ref.at(w.t_gps_s, q_ref)) {
+        std::printf("  no reference attitude at %.3f: left out of the series\n", w.t_gps_s);
+        continue;
+      }
+      lfe::Vec3 r, v;
+      orbit.at(w.t_gps_s, 0.0, r, v);
+      series.push_back(lfe::sim::datumSample(w, q_ref, frames.argumentOfLatitude(w.t_gps_s, r, v)));
+      const lfe::sim::DatumSample& d = series.back();
+      std::printf("  cam <- ref: yaw %+.3f roll %+.3f pitch %+.3f arcsec (sigma %.3f %.3f %.3f), u %.4f rad\n",
+                  d.angles_arcsec[0], d.angles_arcsec[1], d.angles_arcsec[2], d.sigma_arcsec[0], d.sigma_arcsec[1],
+                  d.sigma_arcsec[2], d.u_rad);
+    }
+  }
+  std::sort(series.begin(), series.end(), [](const auto& a, const auto& b) { return a.t_gps_s < b.t_gps_s; });
+  lfe::sim::writeDatumSeries(in.out, series);
+  std::printf("series: %s, %zu samples\n", in.out.c_str(), series.size());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"lfe-ground: the ground segment's tools (import, LFE detection, internal and external datum fits, "
+               "attitude inversion, coefficient tables, the uplink TC stream)"};
+  app.require_subcommand(1);
+  auto* table = app.add_subcommand("table", "coefficient-table images (docs/icd/coefficient-table.md)");
+  table->require_subcommand(1);
+  auto* b = table->add_subcommand("build", "build a table image from model files (docs/icd/model-file.md)");
+  std::string internal, external, out;
+  unsigned table_id = 0;
+  double from = 0.0, until = 0.0, created = -1.0;
+  b->add_option("--internal", internal, "internal model: the mode sets")->check(CLI::ExistingFile);
+  b->add_option("--external", external, "external model: the Ext set and its phase coverage")->check(CLI::ExistingFile);
+  b->add_option("--table-id", table_id, "table id (1..65535; 0 means none in TM)")->required()->check(CLI::Range(1u, 65535u));
+  b->add_option("--valid-from", from, "[s GPS] first second the table applies")->required()->check(CLI::NonNegativeNumber);
+  b->add_option("--valid-until", until, "[s GPS] the table no longer applies from here")->required()->check(CLI::NonNegativeNumber);
+  b->add_option("--created", created, "[s GPS] creation time (default: --valid-from)");
+  b->add_option("--out", out, "table image to write")->required();
+  auto* s = table->add_subcommand("show", "print a table image and check it as the board does");
+  std::string path;
+  s->add_option("TABLE", path, "table image")->required()->check(CLI::ExistingFile);
+  auto* fd = table->add_subcommand("from-dump", "reassemble a table image from the board's dump TM (a TM stream "
+                                                "as `lfe-sim replay --tm` writes it) and check it as the board does");
+  std::string fd_tm, fd_out;
+  int fd_table_id = -1;
+  bool fd_inactive = false;
+  fd->add_option("--tm", fd_tm, "TM stream file (plain packets; dump segments: APID 0x134)")->required()
+      ->check(CLI::ExistingFile);
+  fd->add_option("--out", fd_out, "table image to write (reloadable with lfe-ground uplink --table)")->required();
+  fd->add_option("--table-id", fd_table_id, "the dumped table to take (default: the only one in the stream)")
+      ->check(CLI::Range(0, 65535));
+  fd->add_flag("--inactive", fd_inactive, "take the dump of the inactive buffer (default: the active table)");
+  auto* up = app.add_subcommand("uplink", "a table image as a timed telecommand stream: LOAD segments, VALIDATE, "
+                                          "ACTIVATE (docs/icd/telecommands.md)");
+  std::string up_table, up_out;
+  lfe::sim::UplinkOptions uo;
+  double up_activate_at = -1.0;
+  up->add_option("--table", up_table, "table image (lfe-ground table build)")->required()->check(CLI::ExistingFile);
+  up->add_option("--out", up_out, "TC stream to write (plain TC packets, release time in each CUC)")->required();
+  up->add_option("--max-packet", uo.max_packet_bytes, "longest LOAD packet [octets], 26..1024 (segment = this - 25)")
+      ->capture_default_str();
+  up->add_option("--activate-at", up_activate_at, "[s GPS] activate at this time (default: at the next cycle)")
+      ->check(CLI::NonNegativeNumber);
+  up->add_option("--table-id", uo.table_id, "expected table id (must equal the image's)")->check(CLI::Range(1, 65535));
+  double up_dump_at = -1.0;
+  up->add_option("--dump-at", up_dump_at, "[s GPS] also a DUMP of the active table released at this time "
+                                          "(after the activation; read it back with table from-dump)")
+      ->check(CLI::NonNegativeNumber);
+  up->add_option("--start", uo.start_gps_s, "[s GPS] release time of the first TC")->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  up->add_option("--spacing", uo.spacing_s, "[s] between consecutive TCs")->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  std::vector<std::string> telemetry;
+  std::string mission;
+  double rate_hz = 1.0;
+  bool quiet = false, no_plots = false;
+  auto* d = app.add_subcommand("detect", "inter-boresight angle change of AB, AC, BC over time (seed Figs 1-3)");
+  std::string d_out;
+  d->add_option("--telemetry", telemetry, "recorded telemetry (packet stream); repeatable, processed in time order")
+      ->required()->check(CLI::ExistingFile);
+  d->add_option("--mission", mission, "mission configuration JSON (head installations, limits)")->required()->check(CLI::ExistingFile);
+  d->add_option("--out", d_out, "output directory: detect.csv, detect.png")->required();
+  d->add_option("--rate", rate_hz, "epochs per second")->check(CLI::Range(1e-3, 100.0))->capture_default_str();
+  d->add_flag("--no-plots", no_plots, "write the CSV only");
+  d->add_flag("--quiet", quiet, "no progress on stderr");
+
+  auto* fi = app.add_subcommand("fit-internal", "internal datum model of every mode against the reference (seed 2.2, Figs 4-6)");
+  std::string f_out, f_ref = "BC", f_plots, f_report;
+  lfe::sim::InternalFitOptions fo;
+  fi->add_option("--telemetry", telemetry, "recorded telemetry (packet stream); repeatable, processed in time order")
+      ->required()->check(CLI::ExistingFile);
+  fi->add_option("--mission", mission, "mission configuration JSON (head installations, limits)")->required()->check(CLI::ExistingFile);
+  fi->add_option("--out", f_out, "model file to write (lfe-model-1, docs/icd/model-file.md)")->required();
+  fi->add_option("--reference", f_ref, "reference datum")->check(CLI::IsMember({"AB", "AC", "BC"}))->capture_default_str();
+  fi->add_option("--max-harmonics", fo.max_harmonics, "largest M tried by the selection")->check(CLI::Range(0, lfe::kMaxHarmonics))->capture_default_str();
+  fi->add_option("--harmonics", fo.forced_harmonics, "use this M (no selection)")->check(CLI::Range(0, lfe::kMaxHarmonics));
+  fi->add_option("--holdout-every", fo.holdout_every, "M selection: every k-th orbit is held out")->check(CLI::Range(2, 1000))->capture_default_str();
+  fi->add_option("--reject-sigma", fo.reject_sigma, "outlier rule: |residual| > k robust sigma")->check(CLI::Range(2.0, 100.0))->capture_default_str();
+  fi->add_option("--rate", rate_hz, "epochs per second")->check(CLI::Range(1e-3, 100.0))->capture_default_str();
+  fi->add_option("--plots", f_plots, "directory for the series-and-fit figures, one per set");
+  fi->add_option("--report", f_report, "JSON report (docs/icd/ground-products.md)");
+  fi->add_flag("--quiet", quiet, "no progress on stderr");
+
+  auto* gf = app.add_subcommand("import-gracefo", "GRACE-FO Level-1 SCA1A/GNV1B/QSA1B -> telemetry.bin + "
+                                                 "mission.json (docs/design/gracefo-import.md)");
+  lfe::sim::gracefo::ImportOptions go;
+  std::string g_sat = "C";
+  gf->add_option("--data", go.data_dir, "directory of the RL04 ASCII products (one day)")->required()->check(CLI::ExistingDirectory);
+  gf->add_option("--satellite", g_sat, "C (GRACE-FO 1) or D (GRACE-FO 2)")->required()->check(CLI::IsMember({"C", "D"}));
+  gf->add_option("--out", go.out_dir, "output directory (created if missing)")->required();
+  gf->add_option("--time-offset", go.time_offset_s, "extra offset added to SCA1A times [s] (sensitivity checks)")->capture_default_str();
+  gf->add_option("--max-confid", go.max_confid, "sca_confid above this is sent invalid (255: no limit)")->check(CLI::Range(0, 255))->capture_default_str();
+  gf->add_flag("!--no-clock-correction", go.clock_correction, "take SCA1A OBC time as GPS time (no TIM1B/CLK1B)");
+
+  auto* inv = app.add_subcommand("invert-attitude", "camera attitude from control points per window (seed eq. 5) "
+                                                     "and the series reference datum -> camera");
+  InversionInputs ii;
+  lfe::sim::InversionOptions io;
+  inv->add_option("--camera", ii.camera, "camera file: interior orientation and GPS lever arm (docs/icd/camera-file.md; "
+                  "lfe-sim generate writes camera.csv)")->required()->check(CLI::ExistingFile);
+  inv->add_option("--orbit", ii.orbit, "orbit file: the precise orbit (docs/icd/orbit-file.md; generate's orbit.csv)")
+      ->required()->check(CLI::ExistingFile);
+  inv->add_option("--plan", ii.plan, "side-swing plan: each pass's hold and roll (docs/icd/plan-file.md; generate's "
+                  "manoeuvres.csv)")->required()->check(CLI::ExistingFile);
+  inv->add_option("--gcp", ii.gcp, "control-point file (docs/icd/control-points.md); repeatable")->required()->check(CLI::ExistingFile);
+  inv->add_option("--replay", ii.replay, "replay CSV with an internal-only table: the reference-datum attitude")->check(CLI::ExistingFile);
+  inv->add_option("--truth", ii.truth, "truth/day-NN.csv instead: q_ref = q_cam * D(Ext) (testing)")->check(CLI::ExistingFile);
+  inv->add_option("--out", ii.out, "series CSV to write")->required();
+  inv->add_option("--attitudes", ii.attitudes, "also write the per-window attitudes and covariances (CSV)");
+  inv->add_option("--window", io.window_s, "[s] sub-window length; 0: the whole pass")->check(CLI::NonNegativeNumber)->capture_default_str();
+  inv->add_option("--smooth-window", ii.smooth_window_s, "[s] with --replay: the board's attitude smoothed over this window "
+                  "around each pass, as lfe-sim evaluate does (default: the planned hold minus 2 s; 0: none)")->check(CLI::NonNegativeNumber);
+  inv->add_flag("--no-smooth", ii.no_smooth, "with --replay: the board's attitude at the window's time, unsmoothed");
+  inv->add_option("--reject-k", io.reject_k, "reject |residual| > k robust sigma")->check(CLI::Range(2.0, 100.0))->capture_default_str();
+
+  auto* fx = app.add_subcommand("fit-external", "external datum model (reference -> camera) from invert-attitude "
+                                                "series over the imaged part of the orbit (seed 2.3; docs/design/external-fit.md)");
+  std::vector<std::string> x_series;
+  std::string x_out, x_ref = "BC", x_report, x_plots;
+  lfe::sim::ExternalFitOptions xo;
+  fx->add_option("--series", x_series, "series CSV of lfe-ground invert-attitude; repeatable")->required()->check(CLI::ExistingFile);
+  fx->add_option("--out", x_out, "model file to write (lfe-model-1 with the Ext set and its coverage)")->required();
+  fx->add_option("--reference", x_ref, "reference datum the series was formed against (the internal model's)")
+      ->check(CLI::IsMember({"AB", "AC", "BC"}))->capture_default_str();
+  fx->add_option("--max-harmonics", xo.max_harmonics, "largest M of any candidate")->check(CLI::Range(0, lfe::kMaxHarmonics))->capture_default_str();
+  fx->add_option("--rank", xo.forced_rank, "use this many parameters per axis (no selection)")->check(CLI::Range(1, 2 * lfe::kMaxHarmonics + 1));
+  fx->add_option("--max-condition", xo.max_condition, "kept combinations within this eigenvalue ratio of the best")
+      ->check(CLI::Range(1.0, 1e15))->capture_default_str();
+  fx->add_option("--reject-sigma", xo.reject_sigma, "outlier rule: |residual / sigma| > k robust sigma")->check(CLI::Range(2.0, 100.0))->capture_default_str();
+  fx->add_option("--min-windows", xo.min_windows, "fewer usable windows: error")->check(CLI::Range(2, 1000000))->capture_default_str();
+  fx->add_option("--report", x_report, "JSON report (docs/icd/ground-products.md)");
+  fx->add_option("--plots", x_plots, "directory for the series-and-fit figure fit-Ext.png");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (d->parsed()) {
+      lfe::sim::DetectOptions o;
+      o.series = seriesOptions(telemetry, mission, rate_hz, "detect", quiet);
+      o.out_dir = d_out;
+      o.plots = !no_plots;
+      const lfe::sim::DetectResult r = lfe::sim::runDetect(o);
+      std::fputs(lfe::sim::formatDetectSummary(r).c_str(), stdout);
+      return 0;
+    }
+    if (fi->parsed()) {
+      fo.reference = static_cast<lfe::Pair>(f_ref == "AB" ? 0 : (f_ref == "AC" ? 1 : 2));
+      lfe::sim::GroundSeriesSummary gs;
+      const auto series = lfe::sim::collectInternalSeries(
+          seriesOptions(telemetry, mission, rate_hz, "fit-internal", quiet), fo.reference, gs);
+      if (!quiet) std::fprintf(stderr, "fit-internal: fitting\n");
+      const lfe::sim::InternalFitResult r = lfe::sim::fitInternal(series, fo);
+      lfe::sim::saveModelFile(f_out, r.model);
+      if (!f_report.empty()) lfe::sim::writeFitReport(f_report, r, gs);
+      std::string plots;
+      if (!f_plots.empty()) plots = lfe::sim::plotInternalFit(f_plots, series, r);
+      std::fputs(lfe::sim::formatPacketSummary(gs).c_str(), stdout);
+      std::fputs(lfe::sim::formatFitSummary(r).c_str(), stdout);
+      std::printf("model: %s%s%s\n", f_out.c_str(), f_report.empty() ? "" : ", report: ", f_report.c_str());
+      if (!f_plots.empty()) std::printf("plots: %s\n", plots.c_str());
+      return 0;
+    }
+    if (fx->parsed()) {
+      xo.reference = static_cast<lfe::Pair>(x_ref == "AB" ? 0 : (x_ref == "AC" ? 1 : 2));
+      const lfe::sim::SetSeries series = lfe::sim::readExternalSeries(x_series);
+      const lfe::sim::ExternalFitResult r = lfe::sim::fitExternal(series, xo);
+      lfe::sim::saveModelFile(x_out, r.model);
+      if (!x_report.empty()) lfe::sim::writeExternalFitReport(x_report, r, x_series);
+      std::fputs(lfe::sim::formatExternalFitSummary(r).c_str(), stdout);
+      std::printf("model: %s%s%s\n", x_out.c_str(), x_report.empty() ? "" : ", report: ", x_report.c_str());
+      if (!x_plots.empty()) std::printf("plots: %s\n", lfe::sim::plotExternalFit(x_plots, series, r).c_str());
+      return 0;
+    }
+    if (up->parsed()) {
+      uo.activate_at = up_activate_at >= 0.0;
+      uo.activate_at_gps_s = up_activate_at;
+      uo.dump = up_dump_at >= 0.0;
+      uo.dump_at_gps_s = up_dump_at;
+      const std::vector<uint8_t> img = lfe::sim::readBinaryFile(up_table);
+      size_t n = 0;
+      const std::vector<uint8_t> tc = lfe::sim::buildUplinkStream(img, uo, &n);
+      std::FILE* f = std::fopen(up_out.c_str(), "wb");
+      if (!f || std::fwrite(tc.data(), 1, tc.size(), f) != tc.size() || std::fclose(f) != 0) {
+        throw std::runtime_error("cannot write '" + up_out + "'");
+      }
+      const size_t n_load = n - (uo.dump ? 3 : 2);
+      std::printf("uplink: %zu telecommands (%zu LOAD of <= %zu octets, VALIDATE, ACTIVATE %s%s), %zu octets, "
+                  "released %.1f .. %.1f s GPS -> %s\n", n, n_load, uo.max_packet_bytes,
+                  uo.activate_at ? ("at " + std::to_string(up_activate_at)).c_str() : "at the next cycle",
+                  uo.dump ? ", DUMP" : "", tc.size(), uo.start_gps_s,
+                  uo.dump ? uo.dump_at_gps_s : uo.start_gps_s + static_cast<double>(n_load + 1) * uo.spacing_s,
+                  up_out.c_str());
+      return 0;
+    }
+    if (gf->parsed()) {
+      go.satellite = g_sat[0];
+      std::cout << lfe::sim::gracefo::formatImportSummary(go, lfe::sim::gracefo::importGracefo(go));
+      return 0;
+    }
+    if (fd->parsed()) return fromDump(fd_tm, fd_table_id, fd_inactive, fd_out);
+    if (b->parsed()) return build(internal, external, table_id, from, until, created, out);
+    if (s->parsed()) return show(path);
+    if (inv->parsed()) return invertAttitude(ii, io);
+
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lfe-ground: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
