@@ -15,7 +15,7 @@ PACKAGES=(
   python3                # small helper scripts
   python3-numpy          # sim/scripts/fit_numpy.py: the numpy side of the fit benchmark
   liberfa-dev            # ERFA (IAU SOFA): J2000 <-> ITRF and the sun for the simulator
-  python3-matplotlib     # sim/scripts/lfe_plot.py: the ground tools' figures (detect, fit-internal)
+  python3-matplotlib     # ground/plot/lfe_plot.py: the ground tools' figures (detect, fit-internal)
 )
 
 exec "$(dirname "$0")/apt-ensure.sh" "${PACKAGES[@]}"

@@ -391,7 +391,7 @@ std::string plotExternalFit(const std::string& dir, const SetSeries& s, const Ex
   PlotRequest p;
   p.png = dir + "/fit-Ext.png";
   p.title = "External datum (reference -> camera) against u and its fit, M = " + std::to_string(r.harmonics) +
-            ", rank " + std::to_string(r.rank) + " (seed Figs 7-9)";
+            ", rank " + std::to_string(r.rank) + " (Wang et al. Figs 7-9)";
   p.xlabel = "argument of latitude u [deg]";
   p.ylabel = "arcsec";
   for (int a = 0; a < 3; ++a) {

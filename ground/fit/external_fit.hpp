@@ -1,4 +1,4 @@
-// External datum calibration (seed 2.3, eq. 1-3 on the series reference datum -> camera): the
+// External datum calibration (Wang et al. 2.3, eq. 1-3 on the series reference datum -> camera): the
 // series of `lfe-ground invert-attitude` (one sample per calibration-field window, with the
 // inversion's sigmas) fitted per axis with the Fourier model in u, weighted by 1 / sigma^2, outliers
 // rejected, on the part of the orbit that daylight imaging covers. A partial coverage determines

@@ -1,5 +1,5 @@
-// Least-squares Fourier fit of datum-conversion series (seed eq. 2-3, with the constant term of
-// BRIEF "Model"): per axis y_i = a0 + sum_{n=1..M} (a_n cos(n u_i) + b_n sin(n u_i)) + v_i.
+// Least-squares Fourier fit of datum-conversion series (Wang et al. eq. 2-3, with the constant term of
+// docs/conventions.md "Model"): per axis y_i = a0 + sum_{n=1..M} (a_n cos(n u_i) + b_n sin(n u_i)) + v_i.
 //
 // The normal matrix of this design needs only the sums of cos(k u_i) and sin(k u_i) for
 // k <= 2M (products of harmonics are harmonics of the sum and difference orders), and the

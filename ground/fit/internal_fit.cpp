@@ -460,7 +460,7 @@ std::string plotInternalFit(const std::string& dir, const InternalSeries& series
     PlotRequest p;
     p.png = dir + "/fit-" + setName(f.id) + ".png";
     p.title = std::string("Datum conversion ") + setName(f.id) + " -> " + setName(static_cast<SetId>(r.options.reference)) +
-              " and its fit, M = " + std::to_string(r.harmonics) + " (seed Figs 4-6)";
+              " and its fit, M = " + std::to_string(r.harmonics) + " (Wang et al. Figs 4-6)";
     p.xlabel = "time since first epoch [h]";
     p.ylabel = "arcsec";
     // Decimated here, so that the fit is evaluated at the drawn points only.

@@ -1,4 +1,4 @@
-// Internal datum calibration (seed 2.2, Figs 4-6): the datum conversion series of every mode
+// Internal datum calibration (Wang et al. 2.2, Figs 4-6): the datum conversion series of every mode
 // (pairs AB, AC, BC and single heads A, B, C) against the reference pair, a least-squares Fourier
 // fit per axis in the argument of latitude u (fit/fourier_fit), iterative outlier rejection,
 // and the harmonic count M chosen on held-out orbits. The result is a model file (lfe-model-1)

@@ -156,7 +156,7 @@ bool PushbroomCamera::residual(const Vec3& X, double dt_s, double& g, double& s,
   centre = geo.centre_itrf_m;
   const Vec3 p = geo.R_itrf_from_cam.transpose() * (X - geo.centre_itrf_m);
   z_cam = p.z();
-  // On the look direction of s: y / z = tan psi_y(s) and x / z = tan psi_x(s) (seed eq. 4).
+  // On the look direction of s: y / z = tan psi_y(s) and x / z = tan psi_x(s) (Wang et al. eq. 4).
   if (sampleOf(std::atan2(p.y(), p.z()), s) != CameraStatus::Ok) return false;
   g = std::atan2(p.x(), p.z()) - psiX(s);
   return true;

@@ -1,4 +1,4 @@
-// Push-broom camera of the seed's rigorous imaging model (Wang et al. 2017, section 2.3, eq. 4-5):
+// Push-broom camera of Wang et al.'s rigorous imaging model (Wang et al. 2017, section 2.3, eq. 4-5):
 // detector direction angles psi_x(s), psi_y(s) as cubics in the detector index s, the GPS antenna
 // eccentricity, the installation q_body_from_cam, the line timing; forward projection of an ITRF
 // ground point to (line, sample) and the inverse, a line of sight from (line, sample) onto the
@@ -7,7 +7,7 @@
 //
 // Frames: camera x along the detector line's normal (along track when q_body_from_cam ~ I),
 // y along the detector line (cross track), z the boresight (nadir). Detector s looks along
-//   d_cam(s) = (tan psi_x(s), tan psi_y(s), 1) / |.|                               (seed eq. 4)
+//   d_cam(s) = (tan psi_x(s), tan psi_y(s), 1) / |.|                               (Wang et al. eq. 4)
 // Time: a line index is a time, line = (t - t0) * line_rate (line 0 at the image epoch t0, integer
 // lines are pixel centres). Times reach the pose provider as (t0, dt) with dt = line / line_rate
 // kept apart: a GPS time near 1.4e9 s has a 0.24 us ulp, 1.8 mm of orbit.
@@ -28,7 +28,7 @@ constexpr std::array<double, 4> cubicFromCentred(const std::array<double, 4>& c,
           c[1] - 2.0 * c[2] * centre + 3.0 * c[3] * centre * centre, c[2] - 3.0 * c[3] * centre, c[3]};
 }
 
-// Defaults: the seed's satellite, 0.5 m GSD pan at 490 km nadir (BRIEF.md).
+// Defaults: Wang et al.'s satellite, 0.5 m GSD pan at 490 km nadir.
 namespace camera_defaults {
 constexpr double kFocalLength_m = 9.8;
 constexpr double kPixelPitch_m = 10e-6;
@@ -48,10 +48,10 @@ constexpr std::array<double, 4> kPsiY = cubicFromCentred(
 struct CameraModel {
   int detectors = camera_defaults::kDetectors;  // s = 0 .. detectors - 1
   double line_rate_hz = 14140.0;                // 7.07 km/s ground speed at 490 km / 0.5 m
-  // psi(s) = c[0] + c[1] s + c[2] s^2 + c[3] s^3 [rad] (seed eq. 4, s the detector index).
+  // psi(s) = c[0] + c[1] s + c[2] s^2 + c[3] s^3 [rad] (Wang et al. eq. 4, s the detector index).
   std::array<double, 4> psi_x_rad = camera_defaults::kPsiX;  // about camera y: along the track
   std::array<double, 4> psi_y_rad = camera_defaults::kPsiY;  // about camera x: across it
-  // GPS antenna phase centre minus the camera's perspective centre, body frame [m]. The seed's
+  // GPS antenna phase centre minus the camera's perspective centre, body frame [m]. Wang et al.'s
   // eccentricity B of eq. 4 (perspective centre minus antenna) is its negative.
   Vec3 gps_lever_arm_body_m = Vec3(0.5, 0.2, -1.2);
 };
@@ -104,7 +104,7 @@ struct GroundPoint {
   int iterations = 0;                              // height iterations
 };
 
-// The geometry of one line: what the attitude inversion (seed eq. 5) needs per line.
+// The geometry of one line: what the attitude inversion (Wang et al. eq. 5) needs per line.
 struct LineGeometry {
   double dt_s;                // since the image epoch
   CameraPose pose;

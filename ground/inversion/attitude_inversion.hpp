@@ -1,4 +1,4 @@
-// Camera attitude from calibration-field control points (seed 2.3, eq. 5), and the series of the
+// Camera attitude from calibration-field control points (Wang et al. 2.3, eq. 5), and the series of the
 // datum conversion internal (reference) datum -> camera that the external fit models.
 // Method, equations and measured figures: docs/design/external-fit.md (EXT-xxx).
 //

@@ -360,7 +360,7 @@ int main(int argc, char** argv) {
   std::string mission;
   double rate_hz = 1.0;
   bool quiet = false, no_plots = false;
-  auto* d = app.add_subcommand("detect", "inter-boresight angle change of AB, AC, BC over time (seed Figs 1-3)");
+  auto* d = app.add_subcommand("detect", "inter-boresight angle change of AB, AC, BC over time (Wang et al. Figs 1-3)");
   std::string d_out;
   d->add_option("--telemetry", telemetry, "recorded telemetry (packet stream); repeatable, processed in time order")
       ->required()->check(CLI::ExistingFile);
@@ -370,7 +370,7 @@ int main(int argc, char** argv) {
   d->add_flag("--no-plots", no_plots, "write the CSV only");
   d->add_flag("--quiet", quiet, "no progress on stderr");
 
-  auto* fi = app.add_subcommand("fit-internal", "internal datum model of every mode against the reference (seed 2.2, Figs 4-6)");
+  auto* fi = app.add_subcommand("fit-internal", "internal datum model of every mode against the reference (Wang et al. 2.2, Figs 4-6)");
   std::string f_out, f_ref = "BC", f_plots, f_report;
   lfe::sim::InternalFitOptions fo;
   fi->add_option("--telemetry", telemetry, "recorded telemetry (packet stream); repeatable, processed in time order")
@@ -398,7 +398,7 @@ int main(int argc, char** argv) {
   gf->add_option("--max-confid", go.max_confid, "sca_confid above this is sent invalid (255: no limit)")->check(CLI::Range(0, 255))->capture_default_str();
   gf->add_flag("!--no-clock-correction", go.clock_correction, "take SCA1A OBC time as GPS time (no TIM1B/CLK1B)");
 
-  auto* inv = app.add_subcommand("invert-attitude", "camera attitude from control points per window (seed eq. 5) "
+  auto* inv = app.add_subcommand("invert-attitude", "camera attitude from control points per window (Wang et al. eq. 5) "
                                                      "and the series reference datum -> camera");
   InversionInputs ii;
   lfe::sim::InversionOptions io;
@@ -420,7 +420,7 @@ int main(int argc, char** argv) {
   inv->add_option("--reject-k", io.reject_k, "reject |residual| > k robust sigma")->check(CLI::Range(2.0, 100.0))->capture_default_str();
 
   auto* fx = app.add_subcommand("fit-external", "external datum model (reference -> camera) from invert-attitude "
-                                                "series over the imaged part of the orbit (seed 2.3; docs/design/external-fit.md)");
+                                                "series over the imaged part of the orbit (Wang et al. 2.3; docs/design/external-fit.md)");
   std::vector<std::string> x_series;
   std::string x_out, x_ref = "BC", x_report, x_plots;
   lfe::sim::ExternalFitOptions xo;

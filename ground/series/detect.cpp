@@ -112,7 +112,7 @@ DetectResult runDetect(const DetectOptions& opt) {
   if (opt.plots && !t.empty()) {
     PlotRequest r;
     r.png = opt.out_dir + "/detect.png";
-    r.title = "Inter-boresight angle minus nominal (seed Figs 1-3)";
+    r.title = "Inter-boresight angle minus nominal (Wang et al. Figs 1-3)";
     r.xlabel = "time since first epoch [h]";
     r.ylabel = "arcsec";
     for (double e : t) r.x.push_back((e - t.front()) / 3600.0);

@@ -1,4 +1,4 @@
-// LFE detection (seed Figs 1-3): the inter-boresight angle of each pair AB, AC, BC minus its
+// LFE detection (Wang et al. Figs 1-3): the inter-boresight angle of each pair AB, AC, BC minus its
 // nominal value over time, from recorded telemetry, with fsw's own pair code (ground_series).
 // Requirement IDs: docs/design/ground-fit.md (DET-xxx); CSV format: docs/icd/ground-products.md.
 #pragma once

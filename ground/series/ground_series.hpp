@@ -43,7 +43,7 @@ struct GroundEpoch {
   double iba_deviation_rad[kPairCount];  // [rad] inter-boresight angle minus nominal (pair formed)
 };
 
-// Datum conversion of one mode onto the reference pair at this epoch (seed 2.2):
+// Datum conversion of one mode onto the reference pair at this epoch (Wang et al. 2.2):
 // R_ref_from_mode = R_j2000_from_ref^T R_j2000_from_mode as [yaw, roll, pitch] (fsw datumAngles).
 // These are exactly the angles the board's datum set for that mode must produce: its
 // applyDatumCorrection(q_j2000_from_mode, angles) gives q_j2000_from_ref. False when the mode's

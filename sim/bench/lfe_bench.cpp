@@ -32,8 +32,8 @@
 #include <CLI/CLI.hpp>
 
 #include "compensator/compensator.hpp"
-#include "core/fourier_fit.hpp"
-#include "core/replay.hpp"
+#include "fit/fourier_fit.hpp"
+#include "replay/replay.hpp"
 #include "core/simple_scenario.hpp"
 #include "math/rotation.hpp"
 #include "math/trig.hpp"
@@ -138,7 +138,7 @@ int step(long n) {
   return bad == 0 ? 0 : 2;
 }
 
-// N samples over 50 orbits of u, three axes, constant + M harmonics with known coefficients (seed
+// N samples over 50 orbits of u, three axes, constant + M harmonics with known coefficients (Wang et al.'s
 // magnitudes, arcsec) and 1.5" noise, made in process; times the fit alone (coefficients; the
 // residual pass is skipped). max_coef_error = max |fitted - generating coefficient| (noise-limited).
 // With --dump DIR the data and the fitted coefficients are written for sim/scripts/fit_numpy.py,
@@ -231,7 +231,7 @@ int replayBench(const ReplayBenchOptions& o) {
   try {
     lfe::sim::SimpleScenario s = lfe::sim::defaultSimpleScenario();
     s.duration_s = o.days * 86400.0;
-    s.noise_cross_arcsec = 1.5;  // the seed's head noise: 1.5" cross-boresight, 10" about it
+    s.noise_cross_arcsec = 1.5;  // Wang et al.'s head noise: 1.5" cross-boresight, 10" about it
     s.noise_roll_arcsec = 10.0;
     const auto p0 = std::chrono::steady_clock::now();
     const lfe::sim::WriteSummary w = lfe::sim::writeSimpleScenario(s, dir);

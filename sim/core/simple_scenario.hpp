@@ -61,7 +61,7 @@ struct SimpleScenario {
 // Parses "A:100:160" (head, from, to in seconds after the start). Throws std::invalid_argument.
 Outage parseOutage(const std::string& text);
 
-// Default magnitudes in the seed's range: inter-boresight variations of tens of arcseconds, the
+// Default magnitudes in Wang et al.'s range: inter-boresight variations of tens of arcseconds, the
 // camera at yaw 0..15", roll -20..10", pitch 10..40".
 SimpleScenario defaultSimpleScenario();
 

@@ -1,4 +1,4 @@
-// Positioning without control points (seed section 3.2, Tables 1-2): per scene, a grid of image
+// Positioning without control points (Wang et al. section 3.2, Tables 1-2): per scene, a grid of image
 // points located on the scene's terrain with the true pose and with the board's attitude; the
 // ground differences split into along-track (mdx) and across-track (mdy); per scene the RMS of
 // each and the positioning accuracy sqrt(mdx^2 + mdy^2) = RMS of the horizontal error.
@@ -56,7 +56,7 @@ std::vector<ScenePass> scenePasses(const ScenarioModel& model, const std::vector
 struct SceneResult {
   std::string site;
   double t_centre_gps_s = 0.0;
-  std::string time_utc;  // "YYYY-MM-DD HH:MM" of the centre, as the seed's tables
+  std::string time_utc;  // "YYYY-MM-DD HH:MM" of the centre, as Wang et al.'s tables
   bool has_before = false, has_after = false;
   ScenePositioning before, after;
   std::string skipped;  // why the scene was left out (board attitude unavailable), else empty

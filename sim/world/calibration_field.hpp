@@ -1,4 +1,4 @@
-// The simulated calibration field (seed 2.3): a synthetic DOM/DEM around each calibration site and
+// The simulated calibration field (Wang et al. 2.3): a synthetic DOM/DEM around each calibration site and
 // the control points of one side-swing pass measured in the image with the TRUE camera pose plus
 // noise and a few injected outliers. The control-point file they are written to is the ground's
 // (ground/io/control_points.hpp, docs/icd/control-points.md).

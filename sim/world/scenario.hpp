@@ -72,7 +72,7 @@ struct Scenario {
   double nonperiodic_arcsec = 0.15;   // amplitude of each non-periodic term (4 per head axis)
 
   // Camera against the reference datum: yaw, roll, pitch of the rotation that maps the reference
-  // datum onto the camera (the table's Ext set, docs/icd/coefficient-table.md), so the seed's
+  // datum onto the camera (the table's Ext set, docs/icd/coefficient-table.md), so Wang et al.'s
   // internal->camera magnitudes are given directly.
   std::array<AxisSeries, 3> camera_deformation;
   // The push-broom camera's parameters (camera.model): direction angles, line rate, GPS lever arm.

@@ -11,7 +11,7 @@
 
 namespace uplink_test {
 
-// A valid argument-of-latitude table (reference BC) with deterministic coefficients of the seed's
+// A valid argument-of-latitude table (reference BC) with deterministic coefficients of Wang et al.'s
 // magnitudes; window [1.4e9, 1.4e9 + 30 d).
 inline lfe::CoefficientTable makeTable(uint16_t id, int harmonics, uint8_t mask) {
   lfe::CoefficientTable t;

@@ -1,4 +1,4 @@
-// Ground Fourier fit (ground/fit/fourier_fit; seed eq. 2-3). Expected values: the coefficients the
+// Ground Fourier fit (ground/fit/fourier_fit; Wang et al. eq. 2-3). Expected values: the coefficients the
 // data were made from, and the textbook standard error sigma * sqrt(2 / n) of a harmonic
 // coefficient for uniformly covered phase (sigma * sqrt(1 / n) for a0).
 #include <cmath>

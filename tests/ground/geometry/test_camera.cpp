@@ -70,7 +70,7 @@ lfe::sim::PoseFunction fixedInItrf(const lfe::sim::EarthFrames& f, const Vec3& r
 
 TEST_GROUP(Camera){};
 
-// CAM-001: the look direction of seed eq. 4 against a hand calculation, and the sample inversion.
+// CAM-001: the look direction of Wang et al. eq. 4 against a hand calculation, and the sample inversion.
 TEST(Camera, LookDirectionPolynomialMatchesHandCalculation) {
   CameraModel m;
   m.detectors = 1000;
@@ -282,7 +282,7 @@ TEST(Camera, LeverArmShiftsTheGroundPointAsExpected) {
   std::printf("\n");
 }
 
-// CAM-006: the default model gives the seed's 0.5 m GSD and a ~15 km swath at nadir from 490 km;
+// CAM-006: the default model gives Wang et al.'s 0.5 m GSD and a ~15 km swath at nadir from 490 km;
 // the truth's camera frame is the body frame within the deformation's arcseconds.
 TEST(Camera, DefaultModelGsdAndSwath) {
   const lfe::sim::ScenarioModel model(nadirScenario());  // at the start: over the equator, 490 km up

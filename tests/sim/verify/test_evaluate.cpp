@@ -123,9 +123,9 @@ TEST(Evaluate, RollMovesTheGroundAcrossTrack) {
 }
 
 // POS-001: at the equator from 490 km a 10" pitch is 490 km x 4.848e-5 = 23.76 m on the ground
-// (the seed's 2.38 m per arcsecond). The track axes there are turned from the camera's by the
+// (Wang et al.'s 2.38 m per arcsecond). The track axes there are turned from the camera's by the
 // Earth's rotation (crab angle, a few degrees), so the 23.76 m split into mdx and some mdy, with
-// mdx^2 + mdy^2 = accuracy^2 (the seed's Tables: 86.196^2 = 85.428^2 + 11.476^2).
+// mdx^2 + mdy^2 = accuracy^2 (Wang et al.'s Tables: 86.196^2 = 85.428^2 + 11.476^2).
 TEST(Evaluate, TenArcsecondsAtNadirFrom490kmIs23Point76Metres) {
   const lfe::sim::ScenarioModel m(nadirScenario(0.0));
   const PoseFunction truth = lfe::sim::truthPose(m);

@@ -195,7 +195,7 @@ TEST(Generate, ManoeuvreProfileRespectsLimits) {
   }
 }
 
-// GEN-007: the paper-like scenario reproduces the seed's magnitudes (BRIEF.md): inter-boresight
+// GEN-007: the paper-like scenario reproduces Wang et al.'s magnitudes: inter-boresight
 // variation A-B within +/-20" (+/-25 allowed), A-C and B-C about +/-50" (40..62), and the
 // reference -> camera datum yaw 0..15", roll -20..10", pitch 10..40" (within 1.5").
 TEST(Generate, PaperLikeMagnitudes) {
