@@ -54,7 +54,7 @@ int runSimple(const std::string& out_dir, double duration_s, double start_s, uin
 int runGenerate(const std::string& path, const std::string& out_dir, double days, int64_t seed, bool quiet) {
   lfe::sim::Scenario s = lfe::sim::loadScenario(path);
   if (days > 0.0) s.days = days;
-  if (Wang et al. >= 0) s.seed = static_cast<uint64_t>(seed);
+  if (seed >= 0) s.seed = static_cast<uint64_t>(seed);
   std::fprintf(stderr, "generate: scenario '%s' (%s), %.3g days from %.0f s GPS, seed %llu -> %s\n", path.c_str(),
                s.name.c_str(), s.days, s.t_start_gps_s, static_cast<unsigned long long>(s.seed), out_dir.c_str());
   std::function<void(double)> progress;

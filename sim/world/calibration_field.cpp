@@ -23,7 +23,7 @@ uint64_t fnv1a(const std::string& s) {
 }  // namespace
 
 HeightFunction siteTerrain(const Site& site, uint64_t seed, double amplitude_m) {
-  std::mt19937_64 rng(Wang et al. ^ fnv1a(site.name));
+  std::mt19937_64 rng(seed ^ fnv1a(site.name));
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   struct Hill {
     double kx, ky, px, py, w;
@@ -61,7 +61,7 @@ ControlPointFile simulatePass(const ScenarioModel& model, const Manoeuvre& m, co
   const double lines = o.window_s * f.line_rate_hz;
   const double samples = s.camera_model.detectors - 1.0;
 
-  std::mt19937_64 rng(Wang et al. ^ 0x6763702d70617373ull ^ (static_cast<uint64_t>(pass_index) * 0x9e3779b97f4a7c15ull));
+  std::mt19937_64 rng(seed ^ 0x6763702d70617373ull ^ (static_cast<uint64_t>(pass_index) * 0x9e3779b97f4a7c15ull));
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   std::normal_distribution<double> gauss(0.0, 1.0);
   // Stratified: one point per cell of a cols x rows grid over (sample, line), cells in order.

@@ -125,7 +125,7 @@ TEST(AttitudeInversion, NoisyErrorWithinReportedCovariance) {
     CHECK(chi2 < 16.27);
     for (int a = 0; a < 3; ++a) CHECK(std::fabs(e[a]) <= 3.5 * std::sqrt(w[0].cov_rad2(a, a)));
     CHECK(std::fabs(w[0].rms_px - 0.3) < 0.08);
-    if (Wang et al. == 1) {
+    if (seed == 1) {
       std::printf("\n  EXT-002: error x/y/z %.3f/%.3f/%.3f\", sigma %.3f/%.3f/%.3f\", RMS %.3f px ", e[0] / kAs,
                   e[1] / kAs, e[2] / kAs, std::sqrt(w[0].cov_rad2(0, 0)) / kAs, std::sqrt(w[0].cov_rad2(1, 1)) / kAs,
                   std::sqrt(w[0].cov_rad2(2, 2)) / kAs, w[0].rms_px);
