@@ -12,3 +12,15 @@ target_link_libraries(lfe_fsw ${LFE_SCOPE} lfe_eigen_config)
 if(LFE_SCOPE STREQUAL "PUBLIC")
   target_link_libraries(lfe_fsw PRIVATE lfe_flight_options)
 endif()
+
+# A mission's own configuration header (fsw/common/config.hpp): its #include path, e.g.
+# -DLFE_MISSION_CONFIG=my_mission_cfg.hpp with its folder in LFE_MISSION_CONFIG_DIR. Carried to
+# every user of lfe_fsw, so that the libraries and their users see the same values.
+set(LFE_MISSION_CONFIG "" CACHE STRING "mission header overriding the LFE_CFG_* values of fsw/common/config.hpp")
+set(LFE_MISSION_CONFIG_DIR "" CACHE PATH "folder of LFE_MISSION_CONFIG")
+if(LFE_MISSION_CONFIG)
+  target_compile_definitions(lfe_fsw ${LFE_SCOPE} "LFE_MISSION_CONFIG=\"${LFE_MISSION_CONFIG}\"")
+  if(LFE_MISSION_CONFIG_DIR)
+    target_include_directories(lfe_fsw ${LFE_SCOPE} ${LFE_MISSION_CONFIG_DIR})
+  endif()
+endif()

@@ -64,3 +64,7 @@ add_test(NAME audit.sources_selftest COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}
 # no folder's CMake links a library it may not use. The self-test plants each kind of violation.
 add_test(NAME layout.includes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layout_check.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME layout.includes_selftest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layout_check.sh --self-test)
+
+# CFG-001: the mission configuration header (fsw/common/config.hpp): defaults, a mission's
+# overrides and the compile-time bounds, with this build's compiler.
+add_test(NAME config.mission_header COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/config_check.sh ${CMAKE_CXX_COMPILER})

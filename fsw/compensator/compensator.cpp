@@ -46,7 +46,7 @@ int headOf(unsigned mask) { return mask == 1u ? 0 : (mask == 2u ? 1 : 2); }
 // it. On a LEO orbit the two differ by far less over gps_max_age_s (osculating rate: e n^2 dt^2,
 // 4e-4 rad at e = 0.1 and 60 s; J2 and GPS noise below 1e-4 rad); a larger step is a position
 // jump that the orbit-plane check cannot see, and 1e-3 rad of phase moves a correction by < 0.1".
-constexpr double kMaxGpsPhaseStep_rad = 1e-3;
+constexpr double kMaxGpsPhaseStep_rad = config::kMaxGpsPhaseStep_rad;
 
 bool phaseContinues(const OrbitPhase& last, double dt_s, double u_rad) {
   const double d = wrapTwoPi(u_rad - propagatePhase(last.u_rad, last.u_rate_rad_s, dt_s));
@@ -84,14 +84,14 @@ CompensatorConfig defaultCompensatorConfig() {
   for (int h = 0; h < kHeadCount; ++h) {
     c.q_body_from_sensor[h] = WireQuat{1.0, 0.0, 0.0, 0.0};
   }
-  c.max_interpolation_gap_s = 0.6;   // a 10 Hz head may drop up to five samples in a row
-  c.max_extrapolation_s = 0.3;
-  c.min_extrapolation_base_s = 0.05;  // half a 10 Hz period: noise gain at most 7 at 0.3 s
-  c.max_sample_age_s = 2.0;
-  c.max_future_s = 2.0;              // a wrong (future) time tag must not block the head
-  c.gps_max_age_s = 60.0;            // u propagated at the orbit rate: ~1e-6 rad drift per minute
-  c.gps_fresh_s = 1.5;
-  c.iba_alarm_rad = 120.0 * kRadPerArcsec;
+  c.max_interpolation_gap_s = config::kMaxInterpolationGap_s;
+  c.max_extrapolation_s = config::kMaxExtrapolation_s;
+  c.min_extrapolation_base_s = config::kMinExtrapolationBase_s;
+  c.max_sample_age_s = config::kMaxSampleAge_s;
+  c.max_future_s = config::kMaxFuture_s;
+  c.gps_max_age_s = config::kGpsMaxAge_s;
+  c.gps_fresh_s = config::kGpsFresh_s;
+  c.iba_alarm_rad = config::kIbaAlarm_arcsec * kRadPerArcsec;
   return c;
 }
 

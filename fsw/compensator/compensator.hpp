@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "attitude/attitude.hpp"
+#include "common/config.hpp"
 #include "common/eigen.hpp"
 #include "common/types.hpp"
 #include "model/fourier.hpp"
@@ -32,7 +33,8 @@ struct CompensatorConfig {
   double iba_alarm_rad;            // [rad] |inter-boresight angle - nominal| alarm limit
 };
 
-// Defaults for a 10 Hz head / 1 Hz GPS configuration (documented in docs/design/compensator.md).
+// Defaults for a 10 Hz head / 1 Hz GPS configuration (fsw/common/config.hpp, documented in
+// docs/design/compensator.md).
 CompensatorConfig defaultCompensatorConfig();
 
 enum class ConfigStatus : uint8_t { Ok = 0, BadQuaternion = 1, DegeneratePair = 2, BadLimit = 3 };
@@ -99,9 +101,9 @@ class Compensator {
   const CompensatorConfig& config() const { return config_; }
 
  private:
-  // Samples kept per head: 0.8 s at 10 Hz, enough to bracket an epoch with arrival lags up to
-  // about 0.6 s (docs/design/compensator.md).
-  static constexpr unsigned kHistory = 8;
+  // Samples kept per head (config.hpp; 8: 0.8 s at 10 Hz, enough to bracket an epoch with arrival
+  // lags up to about 0.6 s, docs/design/compensator.md).
+  static constexpr unsigned kHistory = config::kHeadHistory;
 
   // One accepted sample: time and quaternion side by side (one index per slot).
   struct Sample {

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "common/config.hpp"
 #include "common/types.hpp"
 #include "table/crc32.hpp"
 
@@ -135,7 +136,7 @@ constexpr size_t kMaxValidTableImageSize = 64 + 7 * 3 * (1 + 2 * 8) * 4 + 4;  //
 // The image must stay unchanged between start() and the last step (the uplink's buffer is frozen
 // while a VALIDATE runs). Every step is bounded: at most kCrcSliceOctets octets of CRC, or one
 // axis of at most 17 coefficients.
-constexpr size_t kCrcSliceOctets = 64;
+constexpr size_t kCrcSliceOctets = config::kSliceOctets;
 
 class TableChecker {
  public:

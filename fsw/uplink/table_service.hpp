@@ -129,13 +129,13 @@ struct DumpSegment {
 
 class TableService {
  public:
-  static constexpr int kMaxEvents = 8;
-  static constexpr uint16_t kMinDumpSegmentBytes = 64;
+  static constexpr int kMaxEvents = config::kMaxTableEvents;
+  static constexpr uint16_t kMinDumpSegmentBytes = config::kMinDumpSegmentBytes;
   // Per cycle at most this many octets of CRC, of LOAD comparison or of LOAD copy (the checker's
   // CRC slice), or one axis of coefficient checks and decode, or one dump segment.
   static constexpr size_t kSliceOctets = kCrcSliceOctets;
   // The dump TM segment cap (a DUMP asking for more gets segments of this size): one per cycle.
-  static constexpr uint16_t kMaxDumpSegmentBytes = 128;
+  static constexpr uint16_t kMaxDumpSegmentBytes = config::kMaxDumpSegmentBytes;
   // Slices of the longest telecommand (handle()'s bound): VALIDATE 75, DUMP active 70 at 1,496 octets.
   static constexpr int kMaxSlicesPerTc = 256;
 

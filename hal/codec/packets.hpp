@@ -31,20 +31,21 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "common/config.hpp"
 #include "common/types.hpp"
 
 namespace lfe::hal {
 
-// ---- APIDs (docs/icd/README.md) ----
-constexpr uint16_t kApidStarA = 0x101u;
-constexpr uint16_t kApidStarB = 0x102u;
-constexpr uint16_t kApidStarC = 0x103u;
-constexpr uint16_t kApidGps = 0x110u;
-constexpr uint16_t kApidAttitudeTm = 0x120u;
-constexpr uint16_t kApidDiagnosticsTm = 0x121u;
+// ---- APIDs (docs/icd/README.md; values in fsw/common/config.hpp) ----
+constexpr uint16_t kApidStarA = config::kApidStarA;
+constexpr uint16_t kApidStarB = config::kApidStarB;
+constexpr uint16_t kApidStarC = config::kApidStarC;
+constexpr uint16_t kApidGps = config::kApidGps;
+constexpr uint16_t kApidAttitudeTm = config::kApidAttitudeTm;
+constexpr uint16_t kApidDiagnosticsTm = config::kApidDiagnosticsTm;
 
 constexpr uint16_t apidOfHead(Head head) {
-  return static_cast<uint16_t>(kApidStarA + static_cast<uint16_t>(head));
+  return head == Head::A ? kApidStarA : (head == Head::B ? kApidStarB : kApidStarC);
 }
 
 // ---- packet sizes [octets], primary header to CRC inclusive ----
@@ -73,10 +74,10 @@ constexpr size_t kMode = 13, kIbaValidMask = 14, kIbaDeviation = 15, kInternalCo
 }
 
 // ---- checks ----
-constexpr double kQuatNormTolerance = 1e-6;     // | |q| - 1 | limit [-]
-constexpr double kGpsRadiusMin_m = 6.2e6;       // [m] |r| lower limit
-constexpr double kGpsRadiusMax_m = 8.4e6;       // [m] |r| upper limit
-constexpr double kGpsSpeedMax_m_s = 1.0e4;      // [m/s] |v| upper limit
+constexpr double kQuatNormTolerance = config::kQuatNormTolerance;  // | |q| - 1 | limit [-]
+constexpr double kGpsRadiusMin_m = config::kGpsRadiusMin_m;        // [m] |r| lower limit
+constexpr double kGpsRadiusMax_m = config::kGpsRadiusMax_m;        // [m] |r| upper limit
+constexpr double kGpsSpeedMax_m_s = config::kGpsSpeedMax_m_s;      // [m/s] |v| upper limit
 constexpr uint8_t kModeMask = 0x07u;            // lfe::Mode uses bits 0-2; bits 3-7 reserved
 constexpr uint8_t kIbaValidMaskDefined = 0x07u; // bit p = Pair p measured; bits 3-7 reserved
 // out_flags bits defined in common/types.hpp; the others are reserved.

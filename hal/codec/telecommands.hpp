@@ -13,19 +13,20 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "common/config.hpp"
 #include "common/types.hpp"
 #include "uplink/table_service.hpp"
 
 namespace lfe::hal {
 
-constexpr uint16_t kApidTableTc = 0x130u;
-constexpr uint16_t kApidTableAck = 0x131u;
-constexpr uint16_t kApidTableEvent = 0x132u;
-constexpr uint16_t kApidTableStatus = 0x133u;
-constexpr uint16_t kApidTableDump = 0x134u;
-
-// Board bound on a TC packet (the ground may choose any smaller --max-packet).
-constexpr size_t kMaxTcBytes = 1024;
+// APIDs and the board's bound on a TC packet (the ground may choose any smaller --max-packet):
+// fsw/common/config.hpp.
+constexpr uint16_t kApidTableTc = config::kApidTableTc;
+constexpr uint16_t kApidTableAck = config::kApidTableAck;
+constexpr uint16_t kApidTableEvent = config::kApidTableEvent;
+constexpr uint16_t kApidTableStatus = config::kApidTableStatus;
+constexpr uint16_t kApidTableDump = config::kApidTableDump;
+constexpr size_t kMaxTcBytes = config::kMaxTcBytes;
 constexpr size_t kLoadOverheadBytes = 25;   // LOAD total = 25 + segment octets
 constexpr size_t kMaxLoadSegmentBytes = kMaxTcBytes - kLoadOverheadBytes;  // 999
 constexpr size_t kValidateTcBytes = 19, kActivateTcBytes = 28, kAbortTcBytes = 19,

@@ -27,7 +27,7 @@ struct RunnerCounters {
 class CycleRunner {
  public:
   // Bounded work per cycle: a port delivering more waits until the next cycle (nothing is lost).
-  static constexpr int kMaxPacketsPerPort = 64;
+  static constexpr int kMaxPacketsPerPort = config::kMaxPacketsPerPort;
   // Telecommands taken from the TC port per cycle (the rest wait in the port's queue): one, and
   // only when the previous one has completed (the table service works on one TC at a time, over
   // several cycles; docs/design/uplink.md "Bounded slices").
