@@ -15,7 +15,8 @@
 
 #include "common/config.hpp"
 #include "common/types.hpp"
-#include "uplink/table_service.hpp"
+#include "table/table.hpp"
+#include "uplink/table_messages.hpp"
 
 namespace lfe::hal {
 
