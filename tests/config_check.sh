@@ -19,8 +19,8 @@ if "$cxx" "${flags[@]}" -DEXPECT_APID_A=0x101 -DEXPECT_APID_C=0x103 -DEXPECT_MAX
   ok "defaults (APIDs 0x101/0x103, TC 1024 octets, history 8)"
 else bad "defaults"; fi
 if "$cxx" "${flags[@]}" '-DLFE_MISSION_CONFIG="mission_cfg_example.hpp"' \
-     -DEXPECT_APID_A=0x201 -DEXPECT_APID_C=0x204 -DEXPECT_MAX_TC=512 -DEXPECT_HISTORY=16 "$probe"; then
-  ok "mission header (APIDs 0x201/0x204, TC 512 octets, history 16)"
+     -DEXPECT_APID_A=0x201 -DEXPECT_APID_C=0x203 -DEXPECT_MAX_TC=512 -DEXPECT_HISTORY=16 "$probe"; then
+  ok "mission header (APIDs 0x201/0x203, TC 512 octets, history 16)"
 else bad "mission header"; fi
 
 # Each case: a -D setting and the macro the compiler's message must name.
@@ -29,6 +29,7 @@ cases=(
   "-DLFE_CFG_MAX_TC_BYTES=8192|LFE_CFG_MAX_TC_BYTES"
   "-DLFE_CFG_APID_GPS=0x101|LFE_CFG_APID_"
   "-DLFE_CFG_APID_ATTITUDE_TM=0x7FF|LFE_CFG_APID_"
+  "-DLFE_CFG_APID_STAR_C=0x105|LFE_CFG_APID_STAR_A/B/C"
   "-DLFE_CFG_MIN_DUMP_SEGMENT_BYTES=256|LFE_CFG_MIN_DUMP_SEGMENT_BYTES"
   "-DLFE_CFG_GPS_RADIUS_MIN_M=9e6|LFE_CFG_GPS_RADIUS_MIN_M"
   "-DLFE_CFG_GPS_FRESH_S=0.0|LFE_CFG_ default limits"

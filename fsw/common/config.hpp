@@ -181,6 +181,9 @@ constexpr bool apidsValid() {
   return true;
 }
 static_assert(apidsValid(), "LFE_CFG_APID_*: each below 0x7FF and all distinct");
+// The star-sensor decoder takes the head from the APID's offset to head A's (one range check).
+static_assert(kApidStarB == kApidStarA + 1u && kApidStarC == kApidStarA + 2u,
+              "LFE_CFG_APID_STAR_A/B/C: three consecutive APIDs (A, A + 1, A + 2)");
 
 static_assert(kQuatNormTolerance > 0.0 && kQuatNormTolerance <= 1e-3, "LFE_CFG_QUAT_NORM_TOLERANCE: (0, 1e-3]");
 static_assert(kGpsRadiusMin_m > 0.0 && kGpsRadiusMin_m < kGpsRadiusMax_m && kGpsRadiusMax_m <= 1e9,
