@@ -41,4 +41,11 @@ for path, what in ((sys.argv[1], "library objects"), (sys.argv[2], "all objects"
     print(f"make coverage: fsw/ + hal/ ({what}) lines {s['line_percent']}% "
           f"({s['line_covered']}/{s['line_total']}), branches {s['branch_percent']}% "
           f"({s['branch_covered']}/{s['branch_total']}); {path}")
+# VER-004: the library objects' coverage floors.
+s = json.load(open(sys.argv[1]))
+lines = 100.0 * s["line_covered"] / max(s["line_total"], 1)
+branches = 100.0 * s["branch_covered"] / max(s["branch_total"], 1)
+ok = lines >= 95.0 and branches >= 90.0
+print(f"make coverage: VER-004 (lines >= 95 %, branches >= 90 %): {'met' if ok else 'NOT MET'}")
+sys.exit(0 if ok else 1)
 PY
