@@ -13,15 +13,25 @@
 #   -ffp-contract=off           also here: fsw headers hold inline maths (datum rotation, boresight,
 #                               small-angle kernels) that ground tools compile into their own code;
 #                               the ground must compute the same datum as the board.
+#
+# What an integrator's code compiles with (the installed lfe::fsw / lfe::hal and lfe.pc,
+# cmake/Package.cmake; in-tree the ALIAS targets lfe::fsw / lfe::hal): lfe_eigen_config's
+# settings and EIGEN_NO_MALLOC, since an integrator's code is flight code. The lists below are the
+# one place these settings are named.
+set(LFE_EIGEN_DEFINITIONS EIGEN_DONT_VECTORIZE EIGEN_MPL2_ONLY)
+set(LFE_EIGEN_OPTIONS -ffp-contract=off)
+set(LFE_FLIGHT_DEFINITIONS EIGEN_NO_MALLOC)
+
 add_library(lfe_eigen_config INTERFACE)
-target_compile_definitions(lfe_eigen_config INTERFACE EIGEN_DONT_VECTORIZE EIGEN_MPL2_ONLY)
-target_compile_options(lfe_eigen_config INTERFACE -ffp-contract=off)
+set_target_properties(lfe_eigen_config PROPERTIES EXPORT_NAME eigen_config)
+target_compile_definitions(lfe_eigen_config INTERFACE ${LFE_EIGEN_DEFINITIONS})
+target_compile_options(lfe_eigen_config INTERFACE ${LFE_EIGEN_OPTIONS})
 target_link_libraries(lfe_eigen_config INTERFACE Eigen3::Eigen)
 
 add_library(lfe_flight_options INTERFACE)
 # EIGEN_NO_MALLOC here, not in lfe_eigen_config: host tools may use dynamic Eigen (the ground
 # fits); it changes no type layout, so the two may differ.
-target_compile_definitions(lfe_flight_options INTERFACE EIGEN_NO_MALLOC)
+target_compile_definitions(lfe_flight_options INTERFACE ${LFE_FLIGHT_DEFINITIONS})
 target_compile_options(lfe_flight_options INTERFACE
   -fno-exceptions -fno-rtti -ffp-contract=off -fno-math-errno
   -Wall -Wextra -Werror -Wshadow -Wconversion -Wsign-conversion -Wdouble-promotion)

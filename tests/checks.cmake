@@ -7,7 +7,7 @@ add_test(NAME heap.zero_allocations COMMAND heap_test)
 
 # AUD-001: symbol audit of the Release on-board libraries.
 add_test(NAME audit.symbols
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/audit_symbols.sh ${CMAKE_ARCHIVE_OUTPUT_DIRECTORY})
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/audit_symbols.sh $<TARGET_FILE_DIR:lfe_fsw>)
 
 # GLD-001: golden replay, compared bit for bit (doubles as hex). A change of numeric behaviour
 # shows up here and is accepted only as a reviewed diff of tests/golden/replay.hex.csv
@@ -68,3 +68,4 @@ add_test(NAME layout.includes_selftest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layou
 # CFG-001: the mission configuration header (fsw/common/config.hpp): defaults, a mission's
 # overrides and the compile-time bounds, with this build's compiler.
 add_test(NAME config.mission_header COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/config_check.sh ${CMAKE_CXX_COMPILER})
+

@@ -5,20 +5,26 @@
 #                         start (newlib's own does not), from the vector table at address 0
 # -ffp-contract=off comes from cmake/FlightOptions.cmake: GCC fuses multiply-adds on ARMv7E-M by
 # default, which would change the results' last bits.
-add_compile_options(-mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard -mthumb)
-add_link_options(-mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard -mthumb --specs=rdimon.specs
-  -T${CMAKE_CURRENT_LIST_DIR}/../m7/mps2-an500.ld -Wl,--gc-sections)
+#
+# The package (cmake/Package.cmake) passes these on: the ABI options with lfe::fsw (every object
+# linked with the libraries needs them), the board's start, linker script and link options with
+# lfe::platform (for executables that run on this emulated board; a real board brings its own).
+set(LFE_PLATFORM_ABI_OPTIONS -mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard -mthumb)
+set(LFE_PLATFORM_LINK_OPTIONS --specs=rdimon.specs -Wl,--gc-sections)
+set(LFE_PLATFORM_LINKER_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/../m7/mps2-an500.ld)
 set(LFE_TARGET_STARTUP ${CMAKE_CURRENT_LIST_DIR}/../m7/startup.cpp)
+add_compile_options(${LFE_PLATFORM_ABI_OPTIONS})
+add_link_options(${LFE_PLATFORM_ABI_OPTIONS} ${LFE_PLATFORM_LINK_OPTIONS} -T${LFE_PLATFORM_LINKER_SCRIPT})
 
 # Header-only host libraries of the replay tool (CLI11, nlohmann-json) live in /usr/include, which
 # the bare-metal compiler must not search (glibc's headers are there too): link just those two.
-file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/header-only)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/header-only)
 foreach(dir CLI nlohmann)
-  if(NOT EXISTS ${CMAKE_BINARY_DIR}/header-only/${dir})
-    file(CREATE_LINK /usr/include/${dir} ${CMAKE_BINARY_DIR}/header-only/${dir} SYMBOLIC)
+  if(NOT EXISTS ${PROJECT_BINARY_DIR}/header-only/${dir})
+    file(CREATE_LINK /usr/include/${dir} ${PROJECT_BINARY_DIR}/header-only/${dir} SYMBOLIC)
   endif()
 endforeach()
-include_directories(SYSTEM ${CMAKE_BINARY_DIR}/header-only)
+include_directories(SYSTEM ${PROJECT_BINARY_DIR}/header-only)
 
 # Tests on the target: CTest runs each runner through qemu (tests/targets/qemu-m7.sh).
 set(CMAKE_CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_LIST_DIR}/../../tests/targets/qemu-m7.sh)

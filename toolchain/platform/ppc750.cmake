@@ -3,8 +3,13 @@
 #   -static            one self-contained binary for qemu-ppc, no target sysroot needed at run time
 # -ffp-contract=off comes from cmake/FlightOptions.cmake: GCC fuses multiply-adds on PowerPC by
 # default, which would change the results' last bits.
-add_compile_options(-mcpu=750)
-add_link_options(-static)
+#
+# The package (cmake/Package.cmake) passes the ABI option on with lfe::fsw, -static with
+# lfe::platform (executables for qemu-ppc).
+set(LFE_PLATFORM_ABI_OPTIONS -mcpu=750)
+set(LFE_PLATFORM_LINK_OPTIONS -static)
+add_compile_options(${LFE_PLATFORM_ABI_OPTIONS})
+add_link_options(${LFE_PLATFORM_LINK_OPTIONS})
 
 # Tests on the target run through qemu-ppc (the toolchain file's CMAKE_CROSSCOMPILING_EMULATOR).
 # Their libm references: tests/targets/ppc_libm_shim.cpp says why glibc's double functions are
