@@ -29,7 +29,8 @@ if(NOT LFE_PLATFORM)
   target_include_directories(lfe_ground_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(lfe_ground_host PUBLIC lfe_ground_core PkgConfig::ERFA)
   target_compile_options(lfe_ground_host PRIVATE -Wall -Wextra -Werror)
-  # The plotting script the ground tools call (plot/plot.cpp; $LFE_PLOT_SCRIPT overrides).
+  # The plotting script the ground tools call when none lies beside the executable (plot/plot.cpp:
+  # an installed tree has it in bin/, cmake/Package.cmake; $LFE_PLOT_SCRIPT overrides both).
   target_compile_definitions(lfe_ground_host PRIVATE
     LFE_PLOT_SCRIPT_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/plot/lfe_plot.py")
 

@@ -18,6 +18,22 @@ std::string envOr(const char* name, const char* fallback) {
   return v && *v ? v : fallback;
 }
 
+// $LFE_PLOT_SCRIPT; else lfe_plot.py in the running executable's folder (an installed tree puts
+// it beside the tools, cmake/Package.cmake); else the source tree's, where a build tree's tools
+// find it (LFE_PLOT_SCRIPT_DEFAULT, ground/CMakeLists.txt).
+std::string plotScript() {
+  const char* v = std::getenv("LFE_PLOT_SCRIPT");
+  if (v && *v) return v;
+  char exe[4096];
+  const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (n > 0) {
+    const std::string path(exe, static_cast<size_t>(n));
+    const std::string beside = path.substr(0, path.rfind('/') + 1) + "lfe_plot.py";
+    if (access(beside.c_str(), R_OK) == 0) return beside;
+  }
+  return LFE_PLOT_SCRIPT_DEFAULT;
+}
+
 // The decimated data as the script's CSV (x first; empty cells for NaN).
 bool writeCsv(const PlotRequest& r, const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "w");
@@ -56,7 +72,7 @@ bool writeCsv(const PlotRequest& r, const std::string& path) {
 
 std::string plotPanels(const std::vector<PlotRequest>& requests) {
   const std::string python = envOr("LFE_PYTHON", "/usr/bin/python3");
-  const std::string script = envOr("LFE_PLOT_SCRIPT", LFE_PLOT_SCRIPT_DEFAULT);
+  const std::string script = plotScript();
   std::vector<std::string> args = {python, script}, csvs;
   std::string why;
   for (const PlotRequest& r : requests) {

@@ -23,7 +23,8 @@ struct PlotRequest {
 
 // Draws the figures, one script run for all. Returns an empty string on success, else why there
 // is no figure (python3 missing, matplotlib missing, the script failed). The script is
-// $LFE_PLOT_SCRIPT if set, else the source tree's ground/plot/lfe_plot.py; the interpreter
+// $LFE_PLOT_SCRIPT if set, else lfe_plot.py beside the running executable (an installed tree's
+// bin/), else the source tree's ground/plot/lfe_plot.py (a build tree); the interpreter
 // $LFE_PYTHON, else /usr/bin/python3.
 std::string plotPanels(const std::vector<PlotRequest>& requests);
 
