@@ -4,12 +4,13 @@
 #   hal/    includes only hal/, fsw/
 #   ground/ includes only ground/, hal/, fsw/   (never sim/)
 #   sim/    includes only sim/, ground/, hal/, fsw/
+#   examples/  includes only hal/, fsw/ (what the installed package holds) and its own files
 # Every #include "X" (and <X> when X is a project header) of a C/C++ file in a folder must resolve
 # next to the including file or under one of the folder's allowed roots (each root is an include
 # directory: fsw/, hal/, ground/, sim/); a header found only under another root, a path that climbs
 # out with "..", or one that resolves under two roots (ambiguous) is a violation. The folders'
 # CMakeLists.txt must not link a library of a folder they may not include (lfe_sim_* from ground/
-# or below, lfe_ground_* from hal/ or fsw/).
+# or below, lfe_ground_* from hal/ or fsw/); examples/ links only the exported lfe:: targets.
 #   layout_check.sh SOURCE_DIR    check the tree; prints each violation, "N files checked" or fails
 #   layout_check.sh --self-test   plants each kind of violation in a copy of a small tree and of the
 #                                 real ground/ and checks that each one is found
@@ -22,6 +23,7 @@ allowed() {  # folder -> the roots it may include
     hal) echo "hal fsw" ;;
     ground) echo "ground hal fsw" ;;
     sim) echo "sim ground hal fsw" ;;
+    examples) echo "hal fsw" ;;
   esac
 }
 forbidden_libs() {  # folder -> a regex of the CMake targets it may not link
@@ -30,13 +32,14 @@ forbidden_libs() {  # folder -> a regex of the CMake targets it may not link
     hal) echo 'lfe_(ground|sim)' ;;
     ground) echo 'lfe_sim' ;;
     sim) echo '' ;;
+    examples) echo 'lfe_(fsw|hal|eigen|flight|ground|sim)' ;;
   esac
 }
 
 check_tree() {  # root -> 0 if clean; prints violations
   local root=$1 violations=0 files=0 folder f line n inc dir r where angle ok_roots
   local re='^([^:]+):([0-9]+):[[:space:]]*#[[:space:]]*include[[:space:]]*([<"])([^">]+)[">]'
-  for folder in "${roots_all[@]}"; do
+  for folder in "${roots_all[@]}" examples; do
     [ -d "$root/$folder" ] || continue
     ok_roots=$(allowed "$folder")
     files=$((files + $(find "$root/$folder" -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' -o -name '*.cc' \
@@ -116,6 +119,8 @@ self_test() {
     'ground/c/c.cpp|#include "x/missing.hpp"|found under none of|an include found nowhere'
     'sim/c/c.hpp|#pragma once|ambiguous: found under ground sim|a path under two roots'
     'ground/CMakeLists.txt|target_link_libraries(y PRIVATE lfe_sim_core)|ground/CMakeLists.txt:2: links or names "lfe_sim_core"|ground/ linking a sim/ library'
+    'examples/e/e.cpp|#include "c/c.hpp"|examples/e/e.cpp:1: includes "c/c.hpp" = ground/c/c.hpp|an example including ground/'
+    'examples/e/CMakeLists.txt|target_link_libraries(e PRIVATE lfe_hal)|examples/e/CMakeLists.txt:1: links or names "lfe_hal"|an example linking an in-tree target, not lfe::'
   )
   local c file text pattern what
   for c in "${cases[@]}"; do
@@ -123,16 +128,16 @@ self_test() {
     make_tree "$tmp/t"; mkdir -p "$(dirname "$tmp/t/$file")"; printf '%s\n' "$text" >>"$tmp/t/$file"
     expect 1 "$pattern" "$what is not found"
   done
-  # A copy of the real fsw/, hal/, ground/ and sim/: clean, then with one sim/ include planted in a
+  # A copy of the real fsw/, hal/, ground/, sim/ and examples/: clean, then with one sim/ include planted in a
   # real ground source.
   rm -rf "$tmp/t"; mkdir -p "$tmp/t"
-  cp -r "$src/fsw" "$src/hal" "$src/ground" "$src/sim" "$tmp/t/"
+  cp -r "$src/fsw" "$src/hal" "$src/ground" "$src/sim" "$src/examples" "$tmp/t/"
   expect 0 "" "the real tree (copied) is refused"
   printf '#include "world/scenario.hpp"\n' >>"$tmp/t/ground/replay/replay.cpp"
   expect 1 'ground/replay/replay.cpp:[0-9]*: includes "world/scenario.hpp" = sim/world/scenario.hpp' \
     "a sim/ header planted in the real ground/replay/replay.cpp is not found"
   if [ $fail -ne 0 ]; then echo "layout self-test: $fail failed"; return 1; fi
-  echo "layout self-test: every planted violation found (10 cases)"
+  echo "layout self-test: every planted violation found (12 cases)"
 }
 
 if [ "${1:-}" = "--self-test" ]; then
