@@ -8,7 +8,7 @@
 namespace integrator {
 namespace {
 
-constexpr double kArcsec_rad = 3.14159265358979323846 / 648000.0;
+constexpr double kArcsec_rad = lfe::math::kPi / 648000.0;
 
 void setAxis(lfe::AxisCoefficients& axis, double a0, double a1, double b1, double a2, double b2) {
   axis = lfe::AxisCoefficients{};
@@ -22,8 +22,8 @@ void setAxis(lfe::AxisCoefficients& axis, double a0, double a1, double b1, doubl
 double evaluate(const lfe::AxisCoefficients& axis, int harmonics, double u_rad) {
   double v = static_cast<double>(axis.a0_arcsec);
   for (int n = 1; n <= harmonics; ++n) {
-    v += static_cast<double>(axis.a_arcsec[n - 1]) * std::cos(n * u_rad) +
-         static_cast<double>(axis.b_arcsec[n - 1]) * std::sin(n * u_rad);
+    const SinCos h = sinCos(n * u_rad);
+    v += static_cast<double>(axis.a_arcsec[n - 1]) * h.c + static_cast<double>(axis.b_arcsec[n - 1]) * h.s;
   }
   return v * kArcsec_rad;
 }
@@ -76,7 +76,7 @@ void externalBound(const lfe::CoefficientTable& table, double out_rad[3]) {
     for (int n = 0; n < table.harmonics; ++n) {
       sum += std::fabs(static_cast<double>(c.a_arcsec[n])) + std::fabs(static_cast<double>(c.b_arcsec[n]));
     }
-    out_rad[axis] = (table.harmonics + 2) * std::ldexp(sum * kArcsec_rad, -24) + 1e-12;
+    out_rad[axis] = (table.harmonics + 2) * 0x1p-24 * sum * kArcsec_rad + 1e-12;
   }
 }
 

@@ -93,7 +93,7 @@ void checkPhaseAndCorrection(const Downlink& down, int from, const lfe::Coeffici
   for (int k = from; k >= 0 && k < down.attitude; ++k) {
     const lfe::hal::AttitudeTm& tm = down.att[k];
     const double d = std::fabs(tm.phase_rad - g_spacecraft.argumentOfLatitude(tm.t_s));
-    phase_err = std::fmax(phase_err, std::fmin(d, 2.0 * 3.14159265358979323846 - d));
+    phase_err = std::fmax(phase_err, std::fmin(d, lfe::math::kTwoPi - d));
     const int i = k / static_cast<int>(Board::kDiagnosticsEvery);
     if (k % static_cast<int>(Board::kDiagnosticsEvery) != 0 || i >= down.diagnostics) continue;
     check(down.diag[i].t_s == tm.t_s, "diagnostics TM not of its cycle");

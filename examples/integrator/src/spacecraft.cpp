@@ -7,8 +7,7 @@
 namespace integrator {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
+constexpr double kDeg = lfe::math::kPi / 180.0;
 constexpr double kEarthMu_m3_s2 = 3.986004418e14;
 constexpr double kOrbitRadius_m = 6378137.0 + 500e3;
 constexpr double kInclination_rad = 97.4 * kDeg;
@@ -23,6 +22,9 @@ lfe::WireQuat multiply(const lfe::WireQuat& a, const lfe::WireQuat& b) {
           a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
 
+// Mean motion of the circular orbit [rad/s].
+double orbitRate() { return std::sqrt(kEarthMu_m3_s2 / (kOrbitRadius_m * kOrbitRadius_m * kOrbitRadius_m)); }
+
 }  // namespace
 
 Spacecraft::Spacecraft() : next_{-1, -1, -1, -1}, seq_{0, 0, 0, 0} {
@@ -30,8 +32,9 @@ Spacecraft::Spacecraft() : next_{-1, -1, -1, -1}, seq_{0, 0, 0, 0} {
   const double tilt = (180.0 - 40.0) * kDeg;  // boresight (sensor +Z) 40 deg from the zenith (-Z body)
   for (int h = 0; h < lfe::kHeadCount; ++h) {
     const double az = azimuth_deg[h] * kDeg;
-    const lfe::WireQuat rz{std::cos(az / 2), 0.0, 0.0, std::sin(az / 2)};
-    const lfe::WireQuat ry{std::cos(tilt / 2), 0.0, std::sin(tilt / 2), 0.0};
+    const SinCos half_az = sinCos(az / 2), half_tilt = sinCos(tilt / 2);
+    const lfe::WireQuat rz{half_az.c, 0.0, 0.0, half_az.s};
+    const lfe::WireQuat ry{half_tilt.c, 0.0, half_tilt.s, 0.0};
     q_body_from_sensor_[h] = multiply(rz, ry);
   }
 }
@@ -43,8 +46,7 @@ lfe::CompensatorConfig Spacecraft::compensatorConfig() const {
 }
 
 double Spacecraft::argumentOfLatitude(double t_s) const {
-  const double rate = std::sqrt(kEarthMu_m3_s2 / (kOrbitRadius_m * kOrbitRadius_m * kOrbitRadius_m));
-  return std::fmod(kU0_rad + rate * (t_s - kStartGps_s), 2.0 * kPi);
+  return lfe::wrapTwoPi(kU0_rad + orbitRate() * (t_s - kStartGps_s));
 }
 
 double Spacecraft::sampleTime(int sensor, int64_t n) const {
@@ -79,14 +81,14 @@ void Spacecraft::emitHead(int head, double t_s, InputLink& bus) {
 // (angle 0 at the start), velocity relative to the rotating frame, as a receiver reports it.
 void Spacecraft::emitGps(double t_s, InputLink& link) {
   const double u = argumentOfLatitude(t_s);
-  const double rate = std::sqrt(kEarthMu_m3_s2 / (kOrbitRadius_m * kOrbitRadius_m * kOrbitRadius_m));
-  const double ci = std::cos(kInclination_rad), si = std::sin(kInclination_rad);
-  const double r_i[3] = {kOrbitRadius_m * std::cos(u), kOrbitRadius_m * std::sin(u) * ci,
-                         kOrbitRadius_m * std::sin(u) * si};
-  const double v_i[3] = {-kOrbitRadius_m * rate * std::sin(u), kOrbitRadius_m * rate * std::cos(u) * ci,
-                         kOrbitRadius_m * rate * std::cos(u) * si};
+  const double rate = orbitRate();
+  const SinCos i = sinCos(kInclination_rad), su = sinCos(u);
+  const double r_i[3] = {kOrbitRadius_m * su.c, kOrbitRadius_m * su.s * i.c, kOrbitRadius_m * su.s * i.s};
+  const double v_i[3] = {-kOrbitRadius_m * rate * su.s, kOrbitRadius_m * rate * su.c * i.c,
+                         kOrbitRadius_m * rate * su.c * i.s};
   const double theta = lfe::kEarthRate_rad_s * (t_s - kStartGps_s);
-  const double c = std::cos(theta), s = std::sin(theta);
+  const SinCos earth = sinCos(theta);
+  const double c = earth.c, s = earth.s;
   // v relative to the rotating frame: v_i - omega_E x r_i, then both turned by -theta about z.
   const double w = lfe::kEarthRate_rad_s;
   const double v_rel[3] = {v_i[0] + w * r_i[1], v_i[1] - w * r_i[0], v_i[2]};

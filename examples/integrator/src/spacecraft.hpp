@@ -9,8 +9,21 @@
 #include "board_ports.hpp"
 #include "common/types.hpp"
 #include "compensator/compensator.hpp"
+#include "math/trig.hpp"
 
 namespace integrator {
+
+// The example's trigonometry is lfe's own (fsw/math/trig.hpp): the same bits on every target, and
+// no libm transcendental (glibc's for 32-bit PowerPC traps under qemu-ppc, which runs the example
+// in make target-test).
+struct SinCos {
+  double s, c;
+};
+inline SinCos sinCos(double x_rad) {
+  SinCos r{0.0, 1.0};
+  lfe::math::sinCos(x_rad, r.s, r.c);
+  return r;
+}
 
 constexpr double kStartGps_s = 1400000000.0;  // [s GPS] 2024-05-18
 constexpr double kHeadRate_hz = 10.0;
