@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(lfe VERSION 0.1.0
+project(lfe VERSION 0.2.0
         DESCRIPTION "Star-tracker low-frequency-error compensation: on-board libraries, ground segment, simulator"
         LANGUAGES CXX)
 
@@ -10,6 +10,7 @@ project(lfe VERSION 0.1.0
 # host libraries (CLI11, nlohmann-json, CppUTest); cross builds switch them off.
 option(LFE_BUILD_HOST "Build the host tools (ground/, sim/) and benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(LFE_BUILD_TESTS "Build the CppUTest runners and checks (needs CppUTest for this target)" ${PROJECT_IS_TOP_LEVEL})
+option(LFE_INSTALL "Install rules and the exported package lfe::fsw, lfe::hal (cmake/Package.cmake)" ${PROJECT_IS_TOP_LEVEL})
 # Platform settings of a cross target (flags, not compilers): toolchain/platform/<name>.cmake.
 set(LFE_PLATFORM "" CACHE STRING "Target platform file in toolchain/platform (empty: host)")
 # Verification builds (docs/design/verification.md): presets asan, coverage and fuzz set these.
@@ -61,4 +62,7 @@ if(LFE_BUILD_TESTS)
 endif()
 if(LFE_BUILD_FUZZ)
   add_subdirectory(tests/fuzz)
+endif()
+if(LFE_INSTALL)
+  include(${PROJECT_SOURCE_DIR}/cmake/Package.cmake)
 endif()
