@@ -8,6 +8,10 @@
 #      bit for bit with the host's reviewed copies in tests/golden
 #   4. budgets at -Os: text/data/bss, worst-case stack of the cycle and of table installation,
 #      symbol audit (tests/targets/budgets.py)
+#   5. the package: the target's build installed to a prefix (cmake --install), the outside project
+#      examples/integrator configured against it with the target's toolchain file and built
+#      (find_package(lfe), no flag of its own), run under qemu ("integrator: OK"), and the host
+#      refused that prefix (docs/integrator-guide.md, PKG-007)
 # and writes build/targets/report.json. Prints "N passed, M failed" (one check per step/target).
 set -uo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -17,7 +21,8 @@ golden=tests/golden
 mkdir -p "$out"
 pass=0; fail=0
 note() { if "$@"; then pass=$((pass + 1)); return 0; else fail=$((fail + 1)); return 1; fi; }
-declare -A tests_ok golden_ok
+declare -A tests_ok golden_ok integrator_built integrator_ok
+declare -A toolchain_of=([cortex-m7]=toolchain/cortex-m7.cmake [ppc750]=toolchain/ppc750-linux.cmake)
 
 run_tests() {  # target dir
   local target=$1 dir=$2
@@ -46,11 +51,43 @@ run_golden() {  # target dir
     cmp -s "$res/summary.txt" "$golden/summary.txt"
 }
 
+build_integrator() {  # target dir: install, configure and build examples/integrator against the prefix
+  local target=$1 dir=$2 prefix="$root/$out/$target-prefix" ex="$out/$target-integrator"
+  local log="$out/$target-integrator.log"
+  rm -rf "$prefix" "$ex"
+  cmake --install "$dir" --prefix "$prefix" >"$log" 2>&1 &&
+    cmake -S examples/integrator -B "$ex" -G Ninja -DCMAKE_TOOLCHAIN_FILE="$root/${toolchain_of[$target]}" \
+      -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release >>"$log" 2>&1 &&
+    cmake --build "$ex" >>"$log" 2>&1 || { echo "   build FAILED (see $log)"; return 1; }
+  echo "   built against $out/$target-prefix: $(file -b "$ex/integrator" | cut -d, -f1-2)"
+}
+
+run_integrator() {  # target: the example under qemu; semihosting drops the exit status, so the verdict line
+  local ex="$out/$1-integrator"
+  if [ "$1" = cortex-m7 ]; then
+    timeout 300 qemu-system-arm -M mps2-an500 -nographic -monitor none -serial none \
+      -semihosting-config enable=on,target=native,arg=integrator -kernel "$ex/integrator" >"$ex/run.txt" 2>&1
+  else
+    timeout 300 qemu-ppc "$ex/integrator" >"$ex/run.txt" 2>&1
+  fi
+  sed 's/^/   /' "$ex/run.txt"
+  [ "$(tail -1 "$ex/run.txt")" = "integrator: OK" ]
+}
+
+refuses_host() {  # target: a host configure of the example against the target's prefix must fail
+  local ex="$out/$1-integrator-host"
+  rm -rf "$ex"
+  if cmake -S examples/integrator -B "$ex" -DCMAKE_PREFIX_PATH="$root/$out/$1-prefix" >"$ex.log" 2>&1; then
+    echo "   the host accepted the $1 prefix (see $ex.log)"; return 1
+  fi
+  rm -rf "$ex"
+}
+
 for target in cortex-m7 ppc750; do
   dir="$out/$target"
   cpputest="$out/cpputest/$target"
   echo "== $target"
-  tests_ok[$target]=false; golden_ok[$target]=false
+  tests_ok[$target]=false; golden_ok[$target]=false; integrator_built[$target]=false; integrator_ok[$target]=false
   if ! toolchain/cpputest-for-target.sh "$target" "$root/$cpputest"; then
     echo "   CppUTest for $target: FAILED"; fail=$((fail + 1)); continue
   fi
@@ -71,14 +108,21 @@ for target in cortex-m7 ppc750; do
   note python3 tests/targets/budgets.py --target "$target" --fail-on-budget --build-dir "$out/$target-budgets" \
     --out "$out/$target-budgets.json" >"$out/$target-budgets.txt" 2>&1 || echo "   budgets FAILED"
   sed 's/^/   /' "$out/$target-budgets.txt"
+  echo "-- examples/integrator against the installed $target tree"
+  if note build_integrator "$target" "$dir"; then
+    integrator_built[$target]=true
+    note run_integrator "$target" && integrator_ok[$target]=true || echo "   run under qemu FAILED"
+    note refuses_host "$target" && echo "   a host configure refuses the $target prefix"
+  fi
 done
 
-python3 - "$out" "${tests_ok[cortex-m7]}" "${golden_ok[cortex-m7]}" "${tests_ok[ppc750]}" "${golden_ok[ppc750]}" <<'PY'
+python3 - "$out" "${tests_ok[cortex-m7]}" "${golden_ok[cortex-m7]}" "${integrator_built[cortex-m7]}" "${integrator_ok[cortex-m7]}" \
+  "${tests_ok[ppc750]}" "${golden_ok[ppc750]}" "${integrator_built[ppc750]}" "${integrator_ok[ppc750]}" <<'PY'
 import json, os, sys
 out = sys.argv[1]
-flags = {"cortex-m7": (sys.argv[2], sys.argv[3]), "ppc750": (sys.argv[4], sys.argv[5])}
+flags = {"cortex-m7": sys.argv[2:6], "ppc750": sys.argv[6:10]}
 report = {}
-for target, (tests, golden) in flags.items():
+for target, (tests, golden, integrator_built, integrator_ok) in flags.items():
     b = {}
     p = os.path.join(out, f"{target}-budgets.json")
     if os.path.exists(p):
@@ -87,6 +131,8 @@ for target, (tests, golden) in flags.items():
                                    "stack_bytes_table", "audit_clean", "compensator_bytes", "runner_bytes"]}
     entry["tests_passed"] = tests == "true"
     entry["golden_bitexact"] = golden == "true"
+    entry["integrator_example_built"] = integrator_built == "true"  # against the installed tree
+    entry["integrator_example_ok"] = integrator_ok == "true"        # run under qemu
     entry["optimisation"] = "-Os for sizes, stack and audit; -O2 for tests and golden replay"
     entry["stack_details"] = b.get("stack_details")  # recursion, dynamic frames, unknown callees
     entry["needs_from_outside"] = b.get("needs_from_outside")
